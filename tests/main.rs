@@ -1,6 +1,7 @@
 //! Cross-crate integration tests. Each topic is one module.
 
 mod added_mass_fmu;
+mod case_c2;
 mod case_coupled;
 mod fmu_lifecycle;
 mod fmu_refusals;

@@ -43,7 +43,8 @@ pub const STRUCTURE: &str = "structure";
 pub struct CaseOptions {
     /// Element size of the bow.
     pub mesh: MeshSize,
-    /// Single-surface contact of the bow (folds touching each other).
+    /// Single-surface contact of the bow and of a deformable struck object (folds touching
+    /// each other).
     pub self_contact: bool,
     /// The hydro FMU file.
     pub fmu: PathBuf,
@@ -122,12 +123,12 @@ pub fn run(
             self_contact: options.self_contact,
         },
     )?;
-    // The whole ship moves at v0 when the run starts.
+    // The whole ship moves at v0 when the run starts; the struck object is at rest.
     built
         .model
         .initial_velocities
         .push(structural::model::InitialVelocity {
-            target: structural::model::VelocityTarget::AllNodes,
+            target: structural::model::VelocityTarget::PartSet(built.ship_part_set),
             v: [case.speed, 0.0, 0.0],
             omega: [0.0; 3],
             centre: [0.0; 3],

@@ -158,6 +158,9 @@ pub struct CaseObserver {
     released_since: Option<f64>,
     /// Deformed top views: (t, x, y) of every node, at t = 0 and at the end.
     outlines: Vec<(f64, Vec<[f64; 2]>)>,
+    /// Internal and hourglass energy of each part at the end [J] (structural::Solver::
+    /// part_energies), for the split between the bow and the struck object.
+    part_energies: Vec<[f64; 2]>,
     /// Stop time of the run [s]: the last frame is written there at the latest.
     stop_time: f64,
 }
@@ -216,6 +219,7 @@ impl CaseObserver {
             contact_seen: false,
             released_since: None,
             outlines: Vec::new(),
+            part_energies: Vec::new(),
             stop_time,
         })
     }
@@ -228,6 +232,12 @@ impl CaseObserver {
     /// Node positions (x, y) at t = 0 and at the end, for top views.
     pub fn outlines(&self) -> &[(f64, Vec<[f64; 2]>)] {
         &self.outlines
+    }
+
+    /// Internal and hourglass energy [J] of each part (index as the model's parts) at the end of
+    /// the run; empty before it has ended.
+    pub fn part_energies(&self) -> &[[f64; 2]] {
+        &self.part_energies
     }
 
     /// Reads the current values of both slaves into a sample at time `t`.
@@ -338,6 +348,9 @@ impl CaseObserver {
                 .map(|p| [p[0], p[1]])
                 .collect();
             self.outlines.push((t, xy));
+        }
+        if last {
+            self.part_energies = cosim.solver().part_energies();
         }
         if let Some((series, interval, next)) = &mut self.vtk
             && (t >= *next - 1e-9 || last)

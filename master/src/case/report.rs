@@ -10,12 +10,19 @@ use serde::Serialize;
 use super::CaseOptions;
 use super::record::{CaseObserver, Sample};
 use super::setup::{CaseModel, MU};
-use super::spec::PaperCase;
+use super::spec::{EARLY_WINDOW, PaperCase, Struck};
 use crate::Error;
 use crate::decoupled::scenario::{Form, Scenario};
 use crate::plot::{Legend, LinePlot, Series};
 
 /// The decoupled method's numbers for the case (planar closed form, REF-A ship, e = 0, μ0 = 0.3).
+///
+/// The struck object is fixed: the rigid plate is, and the platform's motion is neglected (§3.2:
+/// "the platform motions are very small and therefore neglected"), so for C2-56 the external
+/// mechanics is that of a fixed object at the initial collision angle, as in the paper's own
+/// comparison (§4.3: "close to the 0.31 predicted by the decoupled method"). Its strain energy
+/// is the total of both bodies: how it divides between bow and column needs the internal
+/// mechanics (load–indentation curves of both), which the decoupled module does not model.
 #[derive(Debug, Clone, Serialize)]
 pub struct Decoupled {
     pub sliding: bool,
@@ -45,6 +52,10 @@ pub struct Summary {
     pub peak_force: f64,
     /// ∫F_Y0 dt / ∫F_X0 dt over the loading phase [-].
     pub force_ratio: Option<f64>,
+    /// ∫F_Y0 dt / ∫F_X0 dt in contact during the first [`EARLY_WINDOW`] after the first
+    /// contact and after it [-] (the paper's split for C2-56, §4.3).
+    pub force_ratio_early: Option<f64>,
+    pub force_ratio_late: Option<f64>,
     /// Mean |tangential| / normal force over the loading phase [-]; μ (0.3) when sliding.
     pub friction_ratio: Option<f64>,
     pub sliding: bool,
@@ -52,6 +63,10 @@ pub struct Summary {
     pub ship_kinetic_initial: f64,
     pub ship_kinetic_final: f64,
     pub strain_energy: f64,
+    /// Strain (internal) energy of the live shells of the bow and of a deformable struck
+    /// object at the end [J]; `None` for the rigid plate. Eroded shells' energy is in neither.
+    pub strain_energy_bow: f64,
+    pub strain_energy_struck: Option<f64>,
     pub friction_energy: f64,
     pub hourglass_energy: f64,
     pub contact_energy: f64,
@@ -65,6 +80,9 @@ pub struct Summary {
     pub rebound_speed: f64,
     /// Largest |ψ| [deg].
     pub max_yaw_deg: f64,
+    /// |ψ| at the end of the run [deg] (the paper gives the magnitude; ψ < 0 is a turn to port,
+    /// away from a struck surface on the starboard bow).
+    pub final_yaw_deg: f64,
     pub decoupled: Decoupled,
     pub paper: PaperFigures,
 }
@@ -75,6 +93,8 @@ pub struct PaperFigures {
     pub strain_energy: Option<f64>,
     pub friction_energy: Option<f64>,
     pub force_ratio: Option<f64>,
+    pub force_ratio_early: Option<f64>,
+    pub force_ratio_late: Option<f64>,
     pub rebound_speed: Option<f64>,
     pub yaw_deg: Option<f64>,
     pub sliding: bool,
@@ -82,6 +102,17 @@ pub struct PaperFigures {
 
 fn dot2(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[0] + a[1] * b[1]
+}
+
+/// ∫F_Y0 dt / ∫F_X0 dt over `samples` (equal macro steps), `None` for fewer than two.
+fn impulse_ratio<'a>(samples: impl Iterator<Item = &'a Sample>) -> Option<f64> {
+    let (mut fx, mut fy, mut n) = (0.0, 0.0, 0usize);
+    for p in samples {
+        fx += p.fx0;
+        fy += p.fy0;
+        n += 1;
+    }
+    (n > 1).then(|| fy / fx)
 }
 
 impl Summary {
@@ -130,7 +161,36 @@ impl Summary {
             }
             _ => (None, None),
         };
+        let in_contact = |p: &&Sample| p.contact_force > threshold;
+        let t_first = start.map(|k| s[k].t);
+        let (force_ratio_early, force_ratio_late) = match t_first {
+            Some(t0) => (
+                impulse_ratio(
+                    s.iter()
+                        .filter(in_contact)
+                        .filter(|p| p.t - t0 <= EARLY_WINDOW),
+                ),
+                impulse_ratio(
+                    s.iter()
+                        .filter(in_contact)
+                        .filter(|p| p.t - t0 > EARLY_WINDOW),
+                ),
+            ),
+            None => (None, None),
+        };
         let sliding = friction_ratio.is_some_and(|m| m > 0.9 * MU);
+        let energies = observer.part_energies();
+        let part_strain = |parts: &[usize]| -> f64 {
+            parts
+                .iter()
+                .filter_map(|&p| energies.get(p))
+                .map(|e| e[0])
+                .sum()
+        };
+        let strain_energy_struck = match case.struck {
+            Struck::RigidPlate => None,
+            Struck::Column => Some(part_strain(&model.struck_parts)),
+        };
         let k0 = first.ship_kinetic;
         let energy_residual = s
             .iter()
@@ -160,11 +220,15 @@ impl Summary {
             max_penetration,
             peak_force: s.iter().map(Sample::force).fold(0.0, f64::max),
             force_ratio,
+            force_ratio_early,
+            force_ratio_late,
             friction_ratio,
             sliding,
             ship_kinetic_initial: k0,
             ship_kinetic_final: last.ship_kinetic,
             strain_energy: last.strain,
+            strain_energy_bow: part_strain(&model.bow_parts),
+            strain_energy_struck,
             friction_energy: last.friction,
             hourglass_energy: last.hourglass,
             contact_energy: last.contact,
@@ -181,6 +245,7 @@ impl Summary {
                 .map(|p| p.psi.abs())
                 .fold(0.0, f64::max)
                 .to_degrees(),
+            final_yaw_deg: last.psi.abs().to_degrees(),
             decoupled: Decoupled {
                 sliding: decoupled.regime == crate::decoupled::planar::Regime::Sliding,
                 strain_energy: decoupled.e_xi,
@@ -191,6 +256,8 @@ impl Summary {
                 strain_energy: case.paper.strain_energy,
                 friction_energy: case.paper.friction_energy,
                 force_ratio: case.paper.force_ratio,
+                force_ratio_early: case.paper.force_ratio_early,
+                force_ratio_late: case.paper.force_ratio_late,
                 rebound_speed: case.paper.rebound_speed,
                 yaw_deg: case.paper.yaw_deg,
                 sliding: case.paper.sliding,
@@ -235,6 +302,20 @@ impl Summary {
             opt(self.paper.friction_energy, &mj),
             mj(self.decoupled.friction_energy),
         );
+        if let Some(struck) = self.strain_energy_struck {
+            row(
+                "  of it bow [MJ]",
+                mj(self.strain_energy_bow),
+                "—".into(),
+                "n/a (1)".into(),
+            );
+            row(
+                "  of it column [MJ]",
+                mj(struck),
+                "—".into(),
+                "n/a (1)".into(),
+            );
+        }
         let ratio = |v: f64| format!("{v:.3}");
         row(
             "force ratio F_Y0/F_X0 [-]",
@@ -243,15 +324,33 @@ impl Summary {
             ratio(self.decoupled.force_ratio),
         );
         row(
+            &format!("  first {EARLY_WINDOW} s of contact"),
+            opt(self.force_ratio_early, &ratio),
+            opt(self.paper.force_ratio_early, &ratio),
+            ratio(self.decoupled.force_ratio),
+        );
+        row(
+            &format!("  after {EARLY_WINDOW} s"),
+            opt(self.force_ratio_late, &ratio),
+            opt(self.paper.force_ratio_late, &ratio),
+            "—".into(),
+        );
+        row(
             "rebound speed [m/s]",
             format!("{:.3}", self.rebound_speed),
             opt(self.paper.rebound_speed, &ratio),
             "—".into(),
         );
         row(
+            "yaw at the end [deg]",
+            format!("{:.2}", self.final_yaw_deg),
+            opt(self.paper.yaw_deg, &|v| format!("{v:.2}")),
+            "—".into(),
+        );
+        row(
             "max yaw [deg]",
             format!("{:.2}", self.max_yaw_deg),
-            opt(self.paper.yaw_deg, &|v| format!("{v:.2}")),
+            "—".into(),
             "—".into(),
         );
         row(
@@ -278,6 +377,15 @@ impl Summary {
             "< 2".into(),
             "—".into(),
         );
+        if self.strain_energy_struck.is_some() {
+            let _ = writeln!(
+                t,
+                "(1) the decoupled method holds the struck object fixed (its motion neglected, \
+                 paper §3.2) and gives only the total strain energy; its split between bow and \
+                 column needs both load-indentation curves, which the decoupled module does not \
+                 model. The paper gives no split either."
+            );
+        }
         t
     }
 }
@@ -355,6 +463,17 @@ pub fn write(
                     ));
                     if let Some(r) = summary.paper.force_ratio {
                         v.push(Series::line("paper", vec![(t0, r), (t1, r)]));
+                    }
+                    if let (Some(early), Some(late), Some(tc)) = (
+                        summary.paper.force_ratio_early,
+                        summary.paper.force_ratio_late,
+                        summary.contact_start,
+                    ) {
+                        let t2 = tc + EARLY_WINDOW;
+                        v.push(Series::line(
+                            "paper (§4.3)",
+                            vec![(tc, early), (t2, early), (t2, late), (t1.max(t2), late)],
+                        ));
                     }
                     v
                 },

@@ -2,13 +2,21 @@
 //! in the ship's body frame at t = 0 — which is also the earth frame, since the ship starts at
 //! the origin heading north — and the struck object placed at the collision angle just ahead
 //! of the bow, with the paper's friction 0.3 at all contacts (§3.2).
+//!
+//! The struck object is either the rigid plate of cases C1 (an analytic rigid wall) or, for
+//! C2-56, the deformable semi-submersible column with its sponson (structural::generate::column),
+//! merged into the bow's model and joined to it by a two-pass surface-to-surface penalty
+//! interface — the paper's "master-slave contact ... between the striking vessel and the
+//! platform" (§3.2). Self-contact, when asked for, is one single-surface interface per body.
 
 use structural::contact::Friction;
 use structural::contact::interface::{ContactDef, ContactKind};
 use structural::generate::MeshSize;
 use structural::generate::bow::{self, BowParams};
+use structural::generate::column::{self, ColumnParams};
+use structural::generate::merge::merge;
 use structural::generate::plate::{PlateParams, RigidPlate};
-use structural::model::Model;
+use structural::model::{Model, PartSet};
 
 use super::spec::{PaperCase, Struck};
 use crate::Error;
@@ -18,7 +26,9 @@ use crate::Error;
 pub const MU: f64 = 0.3;
 
 /// Clearance between the bow and the struck surface at t = 0 [m]: contact starts after
-/// clearance / v0 (about 9 ms at 2.25 m/s), so the first macro steps see no force.
+/// clearance / v0 (about 9 ms at 2.25 m/s), so the first macro steps see no force. For the
+/// column it is the gap between the plates' faces (mid-surfaces further apart by the two half
+/// thicknesses, which the penalty contact keeps between shells).
 pub const CLEARANCE: f64 = 0.02;
 
 /// Options of the structural model of a case.
@@ -26,7 +36,8 @@ pub const CLEARANCE: f64 = 0.02;
 pub struct ModelOptions {
     /// Element size of the bow.
     pub mesh: MeshSize,
-    /// Single-surface contact of the deformable bow (folds touching each other).
+    /// Single-surface contact of the deformable bow and of a deformable struck object, one
+    /// interface each (folds touching each other).
     pub self_contact: bool,
 }
 
@@ -39,6 +50,13 @@ pub struct CaseModel {
     pub rigid_part: String,
     /// The ship's parameters the bow was generated with.
     pub ship: BowParams,
+    /// Index into `model.part_sets` of the striking ship's parts (its rigid part and the
+    /// deformable bow): the nodes that move at v0 when the run starts.
+    pub ship_part_set: usize,
+    /// Part indices of the deformable bow.
+    pub bow_parts: Vec<usize>,
+    /// Part indices of the deformable struck object (empty for the rigid plate).
+    pub struck_parts: Vec<usize>,
 }
 
 /// Builds the structural model of `case`.
@@ -64,10 +82,17 @@ pub fn build(case: &PaperCase, options: ModelOptions) -> Result<CaseModel, Error
         }
     }
     let bow_nodes: Vec<usize> = (0..is_bow_node.len()).filter(|&n| is_bow_node[n]).collect();
+    let bow_parts: Vec<usize> = (0..model.parts.len()).filter(|&p| p != rigid).collect();
+    model.part_sets.push(PartSet {
+        id: model.part_sets.len() as u64 + 1,
+        parts: (0..model.parts.len()).collect(),
+    });
+    let ship_part_set = model.part_sets.len() - 1;
+    let striking: Vec<[f64; 3]> = bow_nodes.iter().map(|&n| model.mesh.x[n]).collect();
 
+    let mut struck_parts = Vec::new();
     match case.struck {
         Struck::RigidPlate => {
-            let striking: Vec<[f64; 3]> = bow_nodes.iter().map(|&n| model.mesh.x[n]).collect();
             let params = PlateParams {
                 gap: CLEARANCE,
                 friction: MU,
@@ -79,25 +104,52 @@ pub fn build(case: &PaperCase, options: ModelOptions) -> Result<CaseModel, Error
             model.rigid_walls.push(wall);
         }
         Struck::Column => {
-            return Err(Error::Case {
-                case: case.name.to_string(),
-                message: "the semi-submersible column is not coupled to the bow in this build yet"
-                    .to_string(),
-            });
+            let defaults = ColumnParams::default();
+            let thickest_bow = bow_parts
+                .iter()
+                .map(|&p| model.parts[p].section.thickness)
+                .fold(0.0, f64::max);
+            let gap = CLEARANCE + 0.5 * (defaults.t_sponson + thickest_bow);
+            let placed = defaults
+                .placed_against(case.angle_deg.to_radians(), gap, &striking)
+                .map_err(structural)?;
+            let col = column::generate(&placed, options.mesh).map_err(structural)?;
+            let n_column_parts = col.model.parts.len();
+            let (merged, at) = merge(model, &col.model).map_err(structural)?;
+            model = merged;
+            struck_parts = at.parts(n_column_parts).collect();
+            let mut c = ContactDef::new(
+                model.contacts.len() as u64 + 1,
+                ContactKind::SurfaceToSurface {
+                    slave: bow_parts.clone(),
+                    master: struck_parts.clone(),
+                },
+            );
+            c.friction = Friction::coulomb(MU);
+            model.contacts.push(c);
         }
     }
     if options.self_contact {
-        let parts: Vec<usize> = (0..model.parts.len()).filter(|&p| p != rigid).collect();
-        let mut c = ContactDef::new(
-            model.contacts.len() as u64 + 1,
-            ContactKind::SingleSurface { parts },
-        );
-        c.friction = Friction::coulomb(MU);
-        model.contacts.push(c);
+        for parts in [&bow_parts, &struck_parts] {
+            if parts.is_empty() {
+                continue;
+            }
+            let mut c = ContactDef::new(
+                model.contacts.len() as u64 + 1,
+                ContactKind::SingleSurface {
+                    parts: parts.clone(),
+                },
+            );
+            c.friction = Friction::coulomb(MU);
+            model.contacts.push(c);
+        }
     }
     Ok(CaseModel {
         model,
         rigid_part,
         ship,
+        ship_part_set,
+        bow_parts,
+        struck_parts,
     })
 }

@@ -19,11 +19,16 @@ pub struct PaperResults {
     pub strain_energy: Option<f64>,
     /// Coupled friction energy [J] (Table 3).
     pub friction_energy: Option<f64>,
-    /// Mean force ratio F_Y0/F_X0 over the loading phase (§4.2.1, Figs. 13/17/20).
+    /// Mean force ratio F_Y0/F_X0 over the loading phase (§4.2.1, Figs. 13/17).
     pub force_ratio: Option<f64>,
+    /// Mean force ratio over the first [`EARLY_WINDOW`] of contact, and after it (§4.3,
+    /// Fig. 20: C2-56 "oscillates about a mean value of 0.28" in the first 2 s, then "about
+    /// zero until the end of the collision").
+    pub force_ratio_early: Option<f64>,
+    pub force_ratio_late: Option<f64>,
     /// Rebound speed of the ship after a sticking impact [m/s] (§4.2.2).
     pub rebound_speed: Option<f64>,
-    /// Yaw angle reached [deg] (§4.3).
+    /// Yaw angle after the collision [deg] (§4.3: C2-56 "approximately 2.8°").
     pub yaw_deg: Option<f64>,
     /// Sliding (true) or sticking (false) in the coupled run.
     pub sliding: bool,
@@ -46,6 +51,10 @@ pub struct PaperCase {
 
 const MJ: f64 = 1e6;
 
+/// The paper's split of the C2-56 force ratio history [s after first contact] (§4.3: "In the
+/// first 2 s ... the force ratio decreases after 2 s").
+pub const EARLY_WINDOW: f64 = 2.0;
+
 /// The five cases of the paper's Table 2.
 pub const CASES: [PaperCase; 5] = [
     PaperCase {
@@ -57,6 +66,8 @@ pub const CASES: [PaperCase; 5] = [
             strain_energy: Some(4.03 * MJ),
             friction_energy: Some(4.44 * MJ),
             force_ratio: Some(0.79),
+            force_ratio_early: None,
+            force_ratio_late: None,
             rebound_speed: None,
             yaw_deg: None,
             sliding: true,
@@ -71,6 +82,8 @@ pub const CASES: [PaperCase; 5] = [
             strain_energy: Some(6.62 * MJ),
             friction_energy: Some(5.12 * MJ),
             force_ratio: None,
+            force_ratio_early: None,
+            force_ratio_late: None,
             rebound_speed: None,
             yaw_deg: None,
             sliding: true,
@@ -85,6 +98,8 @@ pub const CASES: [PaperCase; 5] = [
             strain_energy: Some(10.56 * MJ),
             friction_energy: Some(4.78 * MJ),
             force_ratio: Some(0.31),
+            force_ratio_early: None,
+            force_ratio_late: None,
             rebound_speed: None,
             yaw_deg: None,
             sliding: true,
@@ -99,6 +114,8 @@ pub const CASES: [PaperCase; 5] = [
             strain_energy: None,
             friction_energy: None,
             force_ratio: None,
+            force_ratio_early: None,
+            force_ratio_late: None,
             rebound_speed: Some(0.175),
             yaw_deg: None,
             sliding: false,
@@ -112,7 +129,9 @@ pub const CASES: [PaperCase; 5] = [
         paper: PaperResults {
             strain_energy: None,
             friction_energy: None,
-            force_ratio: Some(0.28),
+            force_ratio: None,
+            force_ratio_early: Some(0.28),
+            force_ratio_late: Some(0.0),
             rebound_speed: None,
             yaw_deg: Some(2.8),
             sliding: true,

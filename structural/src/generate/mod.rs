@@ -4,10 +4,12 @@
 //! [`crate::model::Model`] (SI units) that the solver runs and the deck writer exports.
 //!
 //! Shared pieces: [`mesh_surface`] (discretization, strips, webs, mirroring, node merging) and
-//! [`quality`] (element quality measures the tests check).
+//! [`quality`] (element quality measures the tests check); [`merge`] joins two generated models
+//! (bow and column) into one.
 
 pub mod bow;
 pub mod column;
+pub mod merge;
 pub mod mesh_surface;
 pub mod plate;
 pub mod quality;
