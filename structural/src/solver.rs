@@ -74,6 +74,10 @@ pub struct ShellResult {
     pub eps_p: f64,
     /// Current thickness [m].
     pub thickness: f64,
+    /// Internal (elastic + plastic) energy of the element [J] (0 for rigid shells).
+    pub internal_energy: f64,
+    /// Hourglass energy of the element [J] (0 for rigid shells).
+    pub hourglass_energy: f64,
 }
 
 /// The explicit solver: model constants, node and element state, rigid bodies, energies.
@@ -321,6 +325,8 @@ impl Solver {
                 von_mises: 0.0,
                 eps_p: 0.0,
                 thickness: p.section.thickness,
+                internal_energy: 0.0,
+                hourglass_energy: 0.0,
             };
         }
         let (st, i) = (&self.states[b as usize], i as usize);
@@ -338,6 +344,8 @@ impl Solver {
             von_mises: vm,
             eps_p: ep,
             thickness: st.thick[i],
+            internal_energy: st.e_int[i],
+            hourglass_energy: st.e_hg[i],
         }
     }
 

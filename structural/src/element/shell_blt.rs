@@ -40,6 +40,8 @@ pub struct Frame {
     pub xl: [Lanes; 4],
     /// Local in-plane corner coordinates relative to the centroid [m].
     pub yl: [Lanes; 4],
+    /// Corner heights above the element plane, the warp w h_c of a non-planar quad [m].
+    pub zl: [Lanes; 4],
     /// ∂N_c/∂x̂ at the centre [1/m].
     pub b1: [Lanes; 4],
     /// ∂N_c/∂ŷ at the centre [1/m].
@@ -130,6 +132,7 @@ pub fn local_frame(topo: &BatchTopo, c: &Corners, dt: f64, fr: &mut Frame) {
         }
         let mut xl = [0.0; 4];
         let mut yl = [0.0; 4];
+        let mut zl = [0.0; 4];
         for k in 0..4 {
             let d = [
                 p[k][0] - centre[0],
@@ -138,6 +141,7 @@ pub fn local_frame(topo: &BatchTopo, c: &Corners, dt: f64, fr: &mut Frame) {
             ];
             xl[k] = dot(d, e1);
             yl[k] = dot(d, e2);
+            zl[k] = dot(d, e3);
         }
         let area = 0.5 * ((xl[2] - xl[0]) * (yl[3] - yl[1]) - (xl[3] - xl[1]) * (yl[2] - yl[0]));
         let h = 0.5 / area;
@@ -160,6 +164,7 @@ pub fn local_frame(topo: &BatchTopo, c: &Corners, dt: f64, fr: &mut Frame) {
         for k in 0..4 {
             fr.xl[k][i] = xl[k];
             fr.yl[k][i] = yl[k];
+            fr.zl[k][i] = zl[k];
         }
         for j in 0..3 {
             fr.e[0][j][i] = e1[j];
@@ -471,6 +476,7 @@ impl Scratch {
                 e: [[z; 3]; 3],
                 xl: [z; 4],
                 yl: [z; 4],
+                zl: [z; 4],
                 b1: [z; 4],
                 b2: [z; 4],
                 area: z,

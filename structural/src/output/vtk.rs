@@ -1,7 +1,8 @@
 //! VTK XML output (ASCII `.vtu` unstructured grids, one per frame, and a `.pvd` collection that
 //! ParaView opens as a time series; VTK File Formats, "XML File Formats"). Point data:
 //! displacement and velocity; cell data: von Mises stress, effective plastic strain, thickness,
-//! part id. Eroded shells are left out.
+//! the element's internal and hourglass energies [J] (where hourglassing concentrates), part id.
+//! Eroded shells are left out.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -135,6 +136,8 @@ pub fn vtu(solver: &Solver) -> String {
         ),
         ("effective_plastic_strain", |r| r.eps_p),
         ("thickness", |r| r.thickness),
+        ("internal_energy", |r| r.internal_energy),
+        ("hourglass_energy", |r| r.hourglass_energy),
     ] {
         let _ = writeln!(
             s,

@@ -83,10 +83,12 @@ fn a_square_tube_absorbs_the_abramowicz_jones_crushing_energy_and_folds_without_
 
 /// The issue's full criteria on the same crush: the mean *wall* force within 15 % of P_m and
 /// the hourglass energy below 5 % of the internal energy. Not met on this 5 mm mesh: the
-/// stiffness hourglass control (Q = 0.03) stores 10–20 % of the internal energy in the folds'
-/// hinge elements and stiffens the wall force by 20–40 % (measured; see the report of issue 5).
+/// stiffness hourglass control (Q = 0.03) stores 16 % of the internal energy, 70 % of it in the
+/// two element columns beside the tube's sharp corners, mostly in the axial membrane mode (the
+/// corner line shortens by zig-zag hourglassing), and stiffens the wall force by 22 %
+/// (measured; 13.5 % on a 2.5 mm mesh; Q = 0.01 gives 12 %, so the mode is load-driven).
 #[test]
-#[ignore = "hourglass energy 10-20 % of internal in the folds with the stiffness hourglass form (issue 4)"]
+#[ignore = "hourglass energy 16 % of internal at the tube's sharp corners with the stiffness form (issue 5)"]
 fn a_square_tube_crushes_at_the_abramowicz_jones_wall_force_with_little_hourglass_energy() {
     let case = TubeCase::standard();
     let c = crush(&case);

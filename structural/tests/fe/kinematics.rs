@@ -111,17 +111,11 @@ fn distorted_patch_has_constant_stress() {
     }
 }
 
-/// A cylindrical panel (radius 1 m, 60°, 0.5 m long, 6 × 4 shells) is turned rigidly through
-/// 90° about an oblique axis in 4000 steps, every node following x(t) = c + R(ωt)(X − c) exactly.
-/// The strain energy must stay below 1e-8 of the kinetic energy (issue 4).
-#[test]
-fn rigid_rotation_of_a_curved_patch_is_strain_free() {
-    let mut mesh = Mesh::default();
-    mesh.add_grid(0, 6, 4, |s, t| {
-        let a = (s - 0.5) * std::f64::consts::PI / 3.0;
-        [a.sin(), 0.5 * t, a.cos()]
-    });
-    let model = one_part(mesh, elastic(), 0.01);
+/// Turns `mesh` rigidly through 90° about an oblique axis in 4000 steps, every node following
+/// x(t) = c + R(ωt)(X − c) exactly; returns the strain (internal + hourglass) and kinetic
+/// energies at the end [J] and checks that node 17 really turned.
+fn rigid_rotation(mesh: Mesh, thickness: f64) -> (f64, f64) {
+    let model = one_part(mesh, elastic(), thickness);
     let mut s = Solver::new(&model, opts()).unwrap();
     let axis = Unit::new_normalize(Vector3::new(1.0, 2.0, 3.0));
     let centre = Vector3::new(0.3, -0.2, 0.1);
@@ -144,16 +138,47 @@ fn rigid_rotation_of_a_curved_patch_is_strain_free() {
     s.set_dt(dt);
     s.step().unwrap();
     let e = s.energies();
-    assert!(e.kinetic > 0.0);
-    let strain = e.internal + e.hourglass;
-    assert!(
-        strain.abs() < 1e-8 * e.kinetic,
-        "strain energy {strain} J vs kinetic {} J",
-        e.kinetic
-    );
-    // the panel really turned by 90°: a node's offset from the axis point is rotated
     let r90 = Rotation3::from_axis_angle(&axis, std::f64::consts::FRAC_PI_2);
     let n = 17;
     let want = centre + r90 * (x0[n] - centre);
     assert!((Vector3::from(s.positions()[n]) - want).norm() < 1e-3);
+    (e.internal + e.hourglass, e.kinetic)
+}
+
+/// A cylindrical panel (radius 1 m, 60°, 0.5 m long, 6 × 4 shells) turned rigidly through
+/// 90°: the strain energy must stay below 1e-8 of the kinetic energy (issue 4).
+#[test]
+fn rigid_rotation_of_a_curved_patch_is_strain_free() {
+    let mut mesh = Mesh::default();
+    mesh.add_grid(0, 6, 4, |s, t| {
+        let a = (s - 0.5) * std::f64::consts::PI / 3.0;
+        [a.sin(), 0.5 * t, a.cos()]
+    });
+    let (strain, kinetic) = rigid_rotation(mesh, 0.01);
+    assert!(kinetic > 0.0);
+    assert!(
+        strain.abs() < 1e-8 * kinetic,
+        "strain energy {strain} J vs kinetic {kinetic} J"
+    );
+}
+
+/// The same rotation of a twisted panel, z = 0.4 x y on 1 m × 0.5 m (6 × 4 shells), whose
+/// elements are all warped (corner heights ±w h_c, w/side ≈ 1 %): a rigid rotation about an
+/// in-plane axis moves the warped corners in-plane in the hourglass pattern, and without the
+/// rigid-rotation correction of the membrane hourglass rates (element::hourglass) the
+/// stiffness form stores energy there (measured: 5.7 times the kinetic energy). With it the
+/// strain energy stays below 1e-8 of the kinetic energy.
+#[test]
+fn rigid_rotation_of_a_warped_patch_stores_no_hourglass_energy() {
+    let mut mesh = Mesh::default();
+    mesh.add_grid(0, 6, 4, |s, t| {
+        let (x, y) = (s - 0.5, 0.5 * t - 0.25);
+        [x, y, 0.4 * x * y]
+    });
+    let (strain, kinetic) = rigid_rotation(mesh, 0.01);
+    assert!(kinetic > 0.0);
+    assert!(
+        strain.abs() < 1e-8 * kinetic,
+        "strain energy {strain} J vs kinetic {kinetic} J"
+    );
 }

@@ -135,5 +135,22 @@ fn run_writes_energies_forces_and_frames_without_eroded_shells() {
     assert!(
         first.contains("NumberOfCells=\"22\"")
             && first.contains("Name=\"effective_plastic_strain\"")
+            && first.contains("Name=\"hourglass_energy\"")
+    );
+    // the live cells' internal energies add up to glstat's internal energy (the eroded cells'
+    // energy is in its own column)
+    let field = |name: &str| -> f64 {
+        let tag = format!("Name=\"{name}\" format=\"ascii\">\n");
+        let start = last_frame.find(&tag).unwrap() + tag.len();
+        let end = start + last_frame[start..].find("</DataArray>").unwrap();
+        last_frame[start..end]
+            .lines()
+            .map(|l| l.parse::<f64>().unwrap())
+            .sum()
+    };
+    let (cells_internal, internal) = (field("internal_energy"), last[2]);
+    assert!(
+        (cells_internal - internal).abs() < 1e-6 * internal,
+        "cells {cells_internal} J vs internal {internal} J",
     );
 }
