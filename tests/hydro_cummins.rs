@@ -18,7 +18,7 @@ use shipcosim_tests::csv::Table;
 use shipcosim_tests::{cli, hydro, python, workspace_root};
 
 /// The FMU's resources in the source tree (coefficients/ is a link to hydro3dof's).
-fn resources() -> PathBuf {
+pub(crate) fn resources() -> PathBuf {
     workspace_root().join("hydro-fmu/cummins/resources")
 }
 
@@ -54,7 +54,7 @@ fn library() -> PathBuf {
 }
 
 /// `hydro3dof_cummins.fmu`, packed once per test run into `target/<profile>/test-fmu-cummins/`.
-fn packed_fmu() -> &'static Path {
+pub(crate) fn packed_fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
         let spec = master::fmu::pack::PackSpec {

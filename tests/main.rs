@@ -1,7 +1,9 @@
 //! Cross-crate integration tests. Each topic is one module.
 
+mod added_mass_both;
 mod added_mass_fmu;
 mod case_coupled;
+mod case_cummins;
 mod fmu_lifecycle;
 mod fmu_refusals;
 mod hydro_cummins;

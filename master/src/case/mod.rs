@@ -13,7 +13,7 @@ pub mod report;
 pub mod setup;
 pub mod spec;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use structural::generate::MeshSize;
@@ -201,13 +201,4 @@ pub fn run(
     let summary = report::Summary::new(case, options, &built, &observer, wall)?;
     report::write(&options.out, case, &summary, &observer)?;
     Ok(summary)
-}
-
-/// The default location of the packed hydro FMU: `target/fmu/hydro3dof.fmu` beside the target
-/// profile folder of this executable (where `shipcosim fmu pack hydro3dof` puts it).
-pub fn default_fmu() -> PathBuf {
-    let exe = std::env::current_exe().unwrap_or_default();
-    let profile = exe.parent().map(Path::to_path_buf).unwrap_or_default();
-    let target = profile.parent().map(Path::to_path_buf).unwrap_or_default();
-    target.join("fmu").join("hydro3dof.fmu")
 }

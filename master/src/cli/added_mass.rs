@@ -1,5 +1,8 @@
 //! `shipcosim added-mass ...`: the added-mass study of the paper §5.
 //!
+//! `--hydro maneuvering|cummins|both` runs the same sway push on the hydro3dof and/or the
+//! hydro3dof_cummins FMU (the supply vessel, full scale) and writes their equivalent added masses
+//! together, one CSV and one PNG (`master::decoupled::added_mass_models`).
 //! `motora` runs the hydro3dof FMU under a constant sway force, from rest and at forward speed,
 //! and writes the equivalent added mass of eqs. (14)–(15) (the paper's Figs. 24–25).
 //! `petersen-pedersen` evaluates the duration-dependent added mass of eq. (18) from a table file
@@ -8,10 +11,11 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, Subcommand};
+use clap::{Args, Subcommand, ValueEnum};
 
 use std::sync::Arc;
 
+use master::decoupled::added_mass_models::{self, ModelCurve};
 use master::decoupled::petersen_pedersen::{self, AddedMassTable};
 use master::decoupled::sway_push::{self, MOTORA_MODEL_NAME, MOTORA_TIME_SCALE, SwayPush};
 use master::decoupled::sweep::Steps;
@@ -20,6 +24,76 @@ use master::slave::Slave;
 use master::slave::fmu::FmuSlave;
 
 use super::CliError;
+use super::hydro::HydroModel;
+
+/// `shipcosim added-mass`: a subcommand, or `--hydro` for the comparison of the hydro FMUs.
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct AddedMassArgs {
+    #[command(subcommand)]
+    pub command: Option<AddedMassCommand>,
+    #[command(flatten)]
+    pub models: ModelsArgs,
+}
+
+/// Which hydro FMUs `--hydro` runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum HydroChoice {
+    /// hydro3dof only.
+    Maneuvering,
+    /// hydro3dof_cummins only.
+    Cummins,
+    /// Both, plotted together.
+    Both,
+}
+
+impl HydroChoice {
+    fn models(self) -> &'static [HydroModel] {
+        match self {
+            HydroChoice::Maneuvering => &[HydroModel::Maneuvering],
+            HydroChoice::Cummins => &[HydroModel::Cummins],
+            HydroChoice::Both => &[HydroModel::Maneuvering, HydroModel::Cummins],
+        }
+    }
+}
+
+/// The sway push of eqs. (14)–(15) on the hydro FMUs, full scale. The defaults keep the push
+/// linear (Y'' = 10⁻⁶: the cross-flow drag, quadratic in v, stays below 10⁻³ of the force over a
+/// minute), so that the curves show the added mass alone.
+#[derive(Args, Debug)]
+pub struct ModelsArgs {
+    /// The hydro model(s): `maneuvering` (hydro3dof), `cummins` (hydro3dof_cummins) or `both`.
+    #[arg(long, value_enum)]
+    pub hydro: Option<HydroChoice>,
+    /// The hydro3dof FMU; default `target/fmu/hydro3dof.fmu`.
+    #[arg(long)]
+    pub fmu: Option<PathBuf>,
+    /// The hydro3dof_cummins FMU; default `target/fmu/hydro3dof_cummins.fmu`.
+    #[arg(long)]
+    pub cummins_fmu: Option<PathBuf>,
+    /// Coefficient set of the maneuvering terms (both FMUs ship `supply-vessel`, the vessel of
+    /// the Cummins FMU's BEM data), or a JSON coefficient file.
+    #[arg(long, default_value = "supply-vessel")]
+    pub set: String,
+    /// Sway force in bis units, Y_ext / (m g).
+    #[arg(long, default_value_t = 1e-6)]
+    pub force: f64,
+    /// Forward speed held during the push [m/s].
+    #[arg(long, default_value_t = 0.0)]
+    pub speed: f64,
+    /// Length of the run [s].
+    #[arg(long, default_value_t = 60.0)]
+    pub duration: f64,
+    /// Macro step [s].
+    #[arg(long, default_value_t = 0.05)]
+    pub step: f64,
+    /// Acceleration of gravity g [m/s²].
+    #[arg(long, default_value_t = 9.81)]
+    pub g: f64,
+    /// Folder for the results (created if missing).
+    #[arg(long, default_value = ".")]
+    pub out: PathBuf,
+}
 
 #[derive(Subcommand, Debug)]
 pub enum AddedMassCommand {
@@ -82,10 +156,119 @@ pub struct PetersenPedersenArgs {
     pub out: PathBuf,
 }
 
-pub fn execute(c: AddedMassCommand) -> Result<(), CliError> {
+pub fn execute(a: AddedMassArgs) -> Result<(), CliError> {
+    match a.command {
+        Some(AddedMassCommand::Motora(a)) => motora(a),
+        Some(AddedMassCommand::PetersenPedersen(a)) => petersen_pedersen(a),
+        None => models(a.models),
+    }
+}
+
+/// `--hydro`: the push on each chosen FMU, one CSV and one PNG with all curves.
+fn models(a: ModelsArgs) -> Result<(), CliError> {
+    let Some(choice) = a.hydro else {
+        return Err(CliError::input(
+            "give a subcommand (motora, petersen-pedersen) or --hydro maneuvering|cummins|both",
+        ));
+    };
+    let push = SwayPush {
+        force_bis: a.force,
+        forward_speed: 0.0,
+        duration: a.duration,
+        step: a.step,
+        g: a.g,
+    };
+    let sink = Arc::new(StderrSink);
+    let mut curves = Vec::new();
+    for &model in choice.models() {
+        let given = match model {
+            HydroModel::Maneuvering => a.fmu.as_deref(),
+            HydroModel::Cummins => a.cummins_fmu.as_deref(),
+        };
+        let path = model.fmu_or_default(given)?;
+        let fmu = Fmu::load(&path)?;
+        let set = sway_push::resolve_set(&a.set, fmu.folder())?;
+        let mut run = sway_push::study(
+            || Ok(Box::new(FmuSlave::new(&fmu, "hydro", sink.clone())?) as Box<dyn Slave>),
+            &set,
+            &[a.speed],
+            &push,
+        )
+        .map_err(CliError::simulation)?;
+        let levels = match model {
+            HydroModel::Maneuvering => vec![(
+                "maneuvering m22 - 1".to_string(),
+                added_mass_models::maneuvering_sway_added_mass(&set.file)?,
+            )],
+            HydroModel::Cummins => {
+                // The FMU's default hydro_data (hydro-fmu/cummins/README.md), which the push keeps.
+                let data = fmu.folder().join("resources/hydro-data/supply-vessel.json");
+                let (a_inf, a_zero) = added_mass_models::cummins_sway_added_mass(&data)?;
+                vec![
+                    ("Cummins A22(inf)/m".to_string(), a_inf),
+                    ("Cummins A22(0)/m".to_string(), a_zero),
+                ]
+            }
+        };
+        let key = match model {
+            HydroModel::Maneuvering => "maneuvering",
+            HydroModel::Cummins => "cummins",
+        };
+        curves.push(ModelCurve {
+            key: key.into(),
+            label: model.label().into(),
+            curve: run.remove(0),
+            levels,
+        });
+    }
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| CliError::simulation(format!("cannot create {}: {e}", a.out.display())))?;
+    let stem = format!("added-mass-{}-{}", choice_stem(choice), set_stem(&a.set));
+    let (csv, png) = (
+        a.out.join(format!("{stem}.csv")),
+        a.out.join(format!("{stem}.png")),
+    );
+    added_mass_models::write_csv(&curves, &csv)?;
+    let title = format!(
+        "Equivalent added mass in sway, Y'' = {} at u = {} m/s ({})",
+        a.force, a.speed, a.set
+    );
+    added_mass_models::plot(&curves, &title).write_png(&png)?;
+    for c in &curves {
+        let at = |t: f64| {
+            c.curve
+                .added_mass
+                .iter()
+                .min_by(|x, y| (x.t - t).abs().total_cmp(&(y.t - t).abs()))
+                .map_or(f64::NAN, |s| s.momentum)
+        };
+        let first = c.curve.added_mass.first().map_or(f64::NAN, |s| s.t);
+        let levels: Vec<String> = c
+            .levels
+            .iter()
+            .map(|(n, v)| format!("{n} = {v:.4}"))
+            .collect();
+        println!(
+            "{}: M'_m/M = {:.4} at {} s, {:.4} at 1 s, {:.4} at 10 s, {:.4} at {} s ({})",
+            c.label,
+            at(first),
+            first,
+            at(1.0),
+            at(10.0),
+            at(a.duration),
+            a.duration,
+            levels.join(", ")
+        );
+    }
+    println!("written: {} and {}", csv.display(), png.display());
+    Ok(())
+}
+
+fn choice_stem(c: HydroChoice) -> &'static str {
     match c {
-        AddedMassCommand::Motora(a) => motora(a),
-        AddedMassCommand::PetersenPedersen(a) => petersen_pedersen(a),
+        HydroChoice::Maneuvering => "maneuvering",
+        HydroChoice::Cummins => "cummins",
+        HydroChoice::Both => "both",
     }
 }
 

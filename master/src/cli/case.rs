@@ -1,5 +1,7 @@
-//! `shipcosim case C1-56|...|all [--mesh paper|coarse] [--out DIR]`: the paper's coupled
-//! collisions through the hydro3dof FMU file and the structural solver; results beside the paper.
+//! `shipcosim case C1-56|...|all [--mesh paper|coarse] [--hydro maneuvering|cummins] [--out DIR]`:
+//! the paper's coupled collisions through a hydro FMU file (hydro3dof by default, or the transient
+//! hydro3dof_cummins: same variables, so only the file changes) and the structural solver; results
+//! beside the paper.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -10,6 +12,7 @@ use master::fmu::StderrSink;
 use structural::generate::MeshSize;
 
 use super::CliError;
+use super::hydro::HydroModel;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Mesh {
@@ -30,7 +33,16 @@ pub struct CaseArgs {
     /// Output folder; default `results/<CASE>` (one subfolder per case with `all`).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// The hydro FMU; default `target/fmu/hydro3dof.fmu` (made by `shipcosim fmu pack hydro3dof`).
+    /// The hydro model, by its FMU's default file `target/fmu/<ID>.fmu` (made by `shipcosim fmu
+    /// pack <ID>`): `maneuvering` is hydro3dof, `cummins` the transient hydro3dof_cummins.
+    #[arg(
+        long,
+        value_enum,
+        default_value = "maneuvering",
+        conflicts_with = "fmu"
+    )]
+    pub hydro: HydroModel,
+    /// The hydro FMU file, instead of `--hydro`'s default file.
     #[arg(long)]
     pub fmu: Option<PathBuf>,
     /// Latest end time [s]; the run stops earlier once the contact force has died out.
@@ -56,13 +68,8 @@ pub fn execute(args: CaseArgs) -> Result<(), CliError> {
     } else {
         vec![PaperCase::find(&args.case)?]
     };
-    let fmu = args.fmu.clone().unwrap_or_else(case::default_fmu);
-    if !fmu.is_file() {
-        return Err(CliError::input(format!(
-            "the hydro FMU {} does not exist: build and pack it with `cargo build --release && target/release/shipcosim fmu pack hydro3dof --resources hydro-fmu/resources`, or give --fmu",
-            fmu.display()
-        )));
-    }
+    let fmu = args.hydro.fmu_or_default(args.fmu.as_deref())?;
+    println!("hydro FMU: {}", fmu.display());
     let several = cases.len() > 1;
     let mut failed = Vec::new();
     for c in cases {

@@ -17,6 +17,7 @@ mod fe;
 #[cfg(feature = "structural")]
 mod fe_plot;
 mod fmu;
+mod hydro;
 #[cfg(feature = "structural")]
 mod model;
 mod pack;
@@ -49,9 +50,9 @@ pub enum Command {
     Fmu(fmu::FmuCommand),
     /// Decoupled method: closed-form collision energies, regime and force ratio (paper §4.1).
     Decoupled(decoupled::DecoupledArgs),
-    /// Added-mass study (paper §5): duration-dependent added mass, equivalent added mass.
-    #[command(subcommand)]
-    AddedMass(added_mass::AddedMassCommand),
+    /// Added-mass study (paper §5): duration-dependent added mass, equivalent added mass
+    /// (`--hydro both`: the maneuvering and the Cummins FMU together).
+    AddedMass(added_mass::AddedMassArgs),
     /// Run the structural FE solver alone on a keyword deck.
     #[cfg(feature = "structural")]
     #[command(subcommand)]
@@ -75,7 +76,7 @@ impl Command {
             Command::Case(a) => case::execute(a),
             Command::Fmu(c) => fmu::execute(c),
             Command::Decoupled(a) => decoupled::execute(a),
-            Command::AddedMass(c) => added_mass::execute(c),
+            Command::AddedMass(a) => added_mass::execute(a),
             #[cfg(feature = "structural")]
             Command::Fe(c) => fe::execute(c),
             #[cfg(feature = "structural")]

@@ -8,8 +8,10 @@
 //! * [`sweep`]: λ and the energies over the collision angle or the restitution (Figs. 12 and 15);
 //! * [`motora`]: equivalent added mass by momentum and energy similitude (eqs. 14–15);
 //! * [`sway_push`]: the constant-sway-force run of a maneuvering-model slave for eqs. 14–15;
+//! * [`added_mass_models`]: the equivalent added mass of two hydro models side by side;
 //! * [`petersen_pedersen`]: duration-dependent added mass (eq. 18).
 
+pub mod added_mass_models;
 pub mod impulse_integration;
 pub mod liu_amdahl;
 pub mod motora;

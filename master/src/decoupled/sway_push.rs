@@ -11,7 +11,7 @@
 //! [`study`] also runs the same case without the force and uses the difference of the sway
 //! velocities, the response to the push, in eqs. (14)–(15).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
@@ -295,6 +295,8 @@ pub struct ResolvedSet {
     pub parameter: String,
     /// The vessel block of the set.
     pub vessel: Vessel,
+    /// The JSON file the set was read from (a temporary copy for a built-in set).
+    pub file: PathBuf,
     /// Keeps a temporary copy of a built-in set alive for the run.
     _file: Option<tempfile::NamedTempFile>,
 }
@@ -316,6 +318,7 @@ pub fn resolve_set(set: &str, fmu_folder: &Path) -> Result<ResolvedSet, Error> {
         return Ok(ResolvedSet {
             parameter: file.path().display().to_string(),
             vessel,
+            file: file.path().to_path_buf(),
             _file: Some(file),
         });
     }
@@ -327,12 +330,14 @@ pub fn resolve_set(set: &str, fmu_folder: &Path) -> Result<ResolvedSet, Error> {
         return Ok(ResolvedSet {
             parameter: set.to_string(),
             vessel: Vessel::from_coefficient_file(&shipped)?,
+            file: shipped,
             _file: None,
         });
     }
     Ok(ResolvedSet {
         parameter: set.to_string(),
         vessel: Vessel::from_coefficient_file(Path::new(set))?,
+        file: PathBuf::from(set),
         _file: None,
     })
 }
