@@ -2,7 +2,8 @@
 //!
 //! `shipcosim decoupled --angle 35` prints the energies and the regime for REF-A on a rigid
 //! plate; `--sweep angle=10:90:1` or `--sweep e=0:1:0.05` writes a CSV and a PNG (the paper's
-//! Figs. 12 and 15) to `--out`.
+//! Figs. 12 and 15) to `--out`. `--fe CASE` runs the method's internal mechanics on the case's
+//! FE model (`super::decoupled_fe`).
 
 use std::path::PathBuf;
 
@@ -52,12 +53,35 @@ pub struct DecoupledArgs {
     /// Sweep `angle=START:STOP:STEP` [deg] or `e=START:STOP:STEP`; writes CSV and PNG.
     #[arg(long)]
     pub sweep: Option<String>,
-    /// Folder for sweep results (created if missing).
-    #[arg(long, default_value = ".")]
-    pub out: PathBuf,
+    /// Folder for sweep results (created if missing; default `.`), or for `--fe` results
+    /// (default `results/<CASE>-decoupled`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Run the internal mechanics of the decoupled method on a paper case's FE model (C1-35,
+    /// C1-44, C1-56, C1-80, C2-56): a straight path at v0 until the structure has absorbed the
+    /// closed-form E_ξ + E_η.
+    #[cfg(feature = "structural")]
+    #[arg(long, value_name = "CASE", conflicts_with_all = ["angle", "sweep"])]
+    pub fe: Option<String>,
+    #[cfg(feature = "structural")]
+    #[command(flatten)]
+    pub fe_options: super::decoupled_fe::FeArgs,
 }
 
 pub fn execute(a: DecoupledArgs) -> Result<(), CliError> {
+    #[cfg(feature = "structural")]
+    {
+        if let Some(case) = &a.fe {
+            return super::decoupled_fe::execute(case, a.out.clone(), &a.fe_options);
+        }
+        let given = a.fe_options.given();
+        if !given.is_empty() {
+            return Err(CliError::input(format!(
+                "{} only go with --fe CASE",
+                given.join(", ")
+            )));
+        }
+    }
     let form = match a.form {
         FormArg::Planar => {
             if a.tilt != 0.0 {
@@ -94,10 +118,11 @@ pub fn execute(a: DecoupledArgs) -> Result<(), CliError> {
         ),
     };
     let rows = sweep::run(&scenario, &spec, angle, a.e).map_err(CliError::input)?;
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| CliError::simulation(format!("cannot create {}: {e}", a.out.display())))?;
-    let csv = a.out.join(format!("decoupled-{name}.csv"));
-    let png = a.out.join(format!("decoupled-{name}.png"));
+    let out = a.out.unwrap_or_else(|| PathBuf::from("."));
+    std::fs::create_dir_all(&out)
+        .map_err(|e| CliError::simulation(format!("cannot create {}: {e}", out.display())))?;
+    let csv = out.join(format!("decoupled-{name}.csv"));
+    let png = out.join(format!("decoupled-{name}.png"));
     sweep::write_csv(&rows, scenario.mu0, &csv)?;
     sweep::plot(&rows, &spec, &scenario).write_png(&png)?;
     println!(

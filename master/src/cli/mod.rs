@@ -13,6 +13,8 @@ mod bench;
 mod case;
 mod decoupled;
 #[cfg(feature = "structural")]
+mod decoupled_fe;
+#[cfg(feature = "structural")]
 mod fe;
 #[cfg(feature = "structural")]
 mod fe_plot;
