@@ -50,7 +50,8 @@ pub enum Command {
     /// Inspect or run a single FMU.
     #[command(subcommand)]
     Fmu(fmu::FmuCommand),
-    /// Decoupled method: closed-form collision energies, regime and force ratio (paper §4.1).
+    /// Decoupled method: closed-form collision energies, regime and force ratio (paper §4.1);
+    /// `--fe CASE`: the crushing run to that energy on the case's FE model (§4).
     Decoupled(decoupled::DecoupledArgs),
     /// Added-mass study (paper §5): duration-dependent added mass, equivalent added mass
     /// (`--hydro both`: the maneuvering and the Cummins FMU together).
