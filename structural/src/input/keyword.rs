@@ -690,7 +690,12 @@ pub fn to_model(mut deck: Deck, options: &ReadOptions) -> Result<(Model, Vec<War
         let normal = [0, 1, 2].map(|i| w.head[i] - w.tail[i]);
         let extent = match w.finite {
             None => WallExtent::Infinite,
-            Some((l, len_l, len_m)) => WallExtent::Finite { l, len_l, len_m },
+            // XHEV YHEV ZHEV is the head of the edge vector l, whose tail is XT YT ZT
+            Some((head, len_l, len_m)) => WallExtent::Finite {
+                l: [0, 1, 2].map(|i| head[i] - w.tail[i]),
+                len_l,
+                len_m,
+            },
         };
         let motion = match w.moving {
             None => WallMotion::Fixed,
