@@ -980,7 +980,7 @@ fn writer_refuses_what_it_cannot_write() {
         [0.0; 3],
         [0.0, 0.0, 1.0],
         WallExtent::Infinite,
-        WallMotion::Fixed,
+        WallMotion::Velocity([0.0, 0.0, -1.0]),
         Friction::NONE,
         vec![0, 1],
     )
@@ -989,9 +989,11 @@ fn writer_refuses_what_it_cannot_write() {
     let e = write_deck(&model, &WriteOptions::default())
         .unwrap_err()
         .to_string();
-    assert!(
-        e.contains("does not write *CONTACT_ or *RIGIDWALL_ yet"),
-        "{e}"
+    assert_eq!(
+        e,
+        "invalid model: rigid wall 1 motion: expected fixed or moving with a mass \
+         (*RIGIDWALL_PLANAR_MOVING) to be written as a keyword, got a prescribed velocity \
+         [0.0, 0.0, -1.0] m/s"
     );
     // An id wider than its 8-column field in standard format (long format holds it).
     let mut model = generated_model(UnitSystem::Si);
@@ -1063,4 +1065,112 @@ fn unit_names() {
         e,
         "err.k:2: $ units: field value: expected SI or mm-t-s, got cgs"
     );
+}
+
+/// Contacts and rigid walls are written with the sets they act on and read back as the same
+/// interfaces and walls (XHEV of a finite wall is the head of its edge vector, so a wall away
+/// from the origin keeps its orientation).
+#[test]
+fn contacts_and_rigid_walls_round_trip() {
+    use structural::contact::Friction;
+    use structural::contact::interface::{ContactDef, ContactKind};
+    use structural::contact::penalty::Soft;
+    use structural::contact::rigid_wall::{RigidWall, WallExtent, WallMotion};
+    let mut model = generated_model(UnitSystem::Si);
+    let mut sts = ContactDef::new(
+        4,
+        ContactKind::SurfaceToSurface {
+            slave: vec![0],
+            master: vec![1],
+        },
+    );
+    sts.friction = Friction {
+        fs: 0.3,
+        fd: 0.2,
+        dc: 1.5,
+        vdc: 10.0,
+    };
+    sts.soft = Soft::MassAndTimeStep;
+    sts.sfs = 2.0;
+    sts.birth = 1e-3;
+    sts.death = 0.5;
+    let mut single = ContactDef::new(7, ContactKind::SingleSurface { parts: vec![0, 1] });
+    single.friction = Friction::coulomb(0.3);
+    let n2s = ContactDef::new(
+        9,
+        ContactKind::NodesToSurface {
+            slave: vec![2, 3, 5],
+            master: vec![0],
+        },
+    );
+    model.contacts = vec![sts, single, n2s];
+    let finite = RigidWall::new(
+        3,
+        [1.5, -0.5, 2.0],
+        [0.6, 0.8, 0.0],
+        WallExtent::Finite {
+            l: [-0.8, 0.6, 0.0],
+            len_l: 4.0,
+            len_m: 2.5,
+        },
+        WallMotion::Fixed,
+        Friction::coulomb(0.3),
+        vec![0, 1, 4],
+    )
+    .unwrap();
+    let moving = RigidWall::new(
+        5,
+        [0.0, 0.0, -0.1],
+        [0.0, 0.0, 1.0],
+        WallExtent::Infinite,
+        WallMotion::Moving {
+            mass: 100.0,
+            v: -2.0,
+        },
+        Friction::NONE,
+        vec![6, 7],
+    )
+    .unwrap();
+    model.rigid_walls = vec![finite, moving];
+    model.validate().unwrap();
+    let text = write_deck(&model, &WriteOptions { long: true }).unwrap();
+    let back = read_deck_text(Path::new("contacts.k"), &text, &ReadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}\n{text}"));
+    let b = &back.model;
+    assert_eq!(b.contacts, model.contacts);
+    assert_eq!(b.rigid_walls.len(), 2);
+    for (got, want) in b.rigid_walls.iter().zip(&model.rigid_walls) {
+        let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12);
+        assert!(close(got.origin, want.origin) && close(got.normal, want.normal));
+        match (got.extent, want.extent) {
+            (WallExtent::Infinite, WallExtent::Infinite) => {}
+            (
+                WallExtent::Finite { l, len_l, len_m },
+                WallExtent::Finite {
+                    l: l0,
+                    len_l: a,
+                    len_m: c,
+                },
+            ) => assert!(close(l, l0) && len_l == a && len_m == c, "{l:?} vs {l0:?}"),
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(
+            (got.id, got.motion, got.friction.fs, &got.nodes),
+            (want.id, want.motion, want.friction.fs, &want.nodes)
+        );
+    }
+    // the written deck runs (with the stiffness hourglass form on every part, which the BLT
+    // shell requires): the solver builds the interfaces, two passes, one, one
+    let mut runnable = b.clone();
+    for p in &mut runnable.parts {
+        p.hourglass = None;
+    }
+    let s = structural::Solver::new(&runnable, structural::SolverOptions::default()).unwrap();
+    let passes: Vec<usize> = s
+        .contacts()
+        .interfaces
+        .iter()
+        .map(|i| i.passes.len())
+        .collect();
+    assert_eq!(passes, [2, 1, 1]);
 }

@@ -12,14 +12,21 @@
 //! - a prescribed motion with BIRTH > 0 gets its own curve shifted back by BIRTH (LS-DYNA reads
 //!   the curve from its abscissa 0 at t = BIRTH; the model's curves are in absolute time).
 //!
-//! Not written: the output intervals of [`Control`] (no `*DATABASE_` keyword in the subset yet);
-//! a model with contacts or rigid walls is refused until their keywords are written.
+//! - contact surfaces and rigid-wall node lists get their own `*SET_PART_LIST` /
+//!   `*SET_NODE_LIST` with ids after the model's sets, and every interface and wall is written
+//!   with its `_ID` card; a wall moving at a prescribed velocity has no `*RIGIDWALL_PLANAR`
+//!   form in the subset and is refused.
+//!
+//! Not written: the output intervals of [`Control`] (no `*DATABASE_` keyword in the subset yet).
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
 use super::card::{Field, Format, write_int, write_real};
 use super::parse::*;
+use crate::contact::interface::ContactKind;
+use crate::contact::penalty::Soft;
+use crate::contact::rigid_wall::{WallExtent, WallMotion};
 use crate::error::StructuralError;
 use crate::model::*;
 
@@ -99,18 +106,6 @@ fn r(v: f64) -> V {
 
 /// Writes `model` as a keyword deck.
 pub fn write_deck(model: &Model, options: &WriteOptions) -> Result<String, StructuralError> {
-    // Contact keywords are not written yet: refuse rather than write a deck without them.
-    if !model.contacts.is_empty() || !model.rigid_walls.is_empty() {
-        return Err(StructuralError::InvalidModel {
-            what: "model contacts and rigid walls".into(),
-            expected: "none (the deck writer does not write *CONTACT_ or *RIGIDWALL_ yet)".into(),
-            got: format!(
-                "{} contacts, {} rigid walls",
-                model.contacts.len(),
-                model.rigid_walls.len()
-            ),
-        });
-    }
     let mut w = Writer {
         out: String::with_capacity(128 * (model.mesh.x.len() + model.mesh.shells.len()) + 4096),
         format: if options.long {
@@ -619,8 +614,168 @@ pub fn write_deck(model: &Model, options: &WriteOptions) -> Result<String, Struc
             &[target, V::I(dof as i64), id(curve_id(l.curve)?), r(l.scale)],
         )?;
     }
+    write_contacts(&mut w, model)?;
     w.keyword("END");
     Ok(w.out)
+}
+
+/// `*CONTACT_AUTOMATIC_*_ID` and `*RIGIDWALL_PLANAR[_FINITE][_MOVING]_ID` with the sets they
+/// act on (layouts of [`super::parse`]: CONTACT_1..A, RIGIDWALL_1..MOVING).
+fn write_contacts(w: &mut Writer, model: &Model) -> Result<(), StructuralError> {
+    let mut next_node_set = model.node_sets.iter().map(|s| s.id).max().unwrap_or(0) + 1;
+    let mut next_part_set = model.part_sets.iter().map(|s| s.id).max().unwrap_or(0) + 1;
+    let node_ids = |nodes: &[usize]| -> Result<Vec<V>, StructuralError> {
+        nodes
+            .iter()
+            .map(|&n| {
+                model
+                    .mesh
+                    .node_ids
+                    .get(n)
+                    .map(|&i| id(i))
+                    .ok_or_else(|| invalid_index("contact or wall node", n as u64))
+            })
+            .collect()
+    };
+    let mut node_set = |w: &mut Writer, nodes: &[usize]| -> Result<V, StructuralError> {
+        let sid = next_node_set;
+        next_node_set += 1;
+        w.keyword("SET_NODE_LIST");
+        w.card("SET_NODE_LIST", &SET_NODE_1, &[id(sid)])?;
+        for chunk in node_ids(nodes)?.chunks(8) {
+            w.card("SET_NODE_LIST", &SET_NODE_2, chunk)?;
+        }
+        Ok(id(sid))
+    };
+    let mut part_set = |w: &mut Writer, parts: &[usize]| -> Result<V, StructuralError> {
+        let sid = next_part_set;
+        next_part_set += 1;
+        let v = parts
+            .iter()
+            .map(|&p| {
+                model
+                    .parts
+                    .get(p)
+                    .map(|p| id(p.id))
+                    .ok_or_else(|| invalid_index("contact part", p as u64))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        w.keyword("SET_PART_LIST");
+        w.card("SET_PART_LIST", &SET_NODE_1, &[id(sid)])?;
+        for chunk in v.chunks(8) {
+            w.card("SET_PART_LIST", &SET_PART_2, chunk)?;
+        }
+        Ok(id(sid))
+    };
+    const ID_CARD: [Field; 1] = [Field {
+        name: "ID",
+        width: 10,
+    }];
+    for c in &model.contacts {
+        // SSTYP / MSTYP: 2 part set, 4 node set
+        let (kw, c1) = match &c.kind {
+            ContactKind::SurfaceToSurface { slave, master } => (
+                "CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_ID",
+                [part_set(w, slave)?, part_set(w, master)?, V::I(2), V::I(2)],
+            ),
+            ContactKind::NodesToSurface { slave, master } => (
+                "CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID",
+                [node_set(w, slave)?, part_set(w, master)?, V::I(4), V::I(2)],
+            ),
+            ContactKind::SingleSurface { parts } => (
+                "CONTACT_AUTOMATIC_SINGLE_SURFACE_ID",
+                [part_set(w, parts)?, V::Blank, V::I(2), V::Blank],
+            ),
+        };
+        let f = c.friction;
+        let death = if c.death.is_finite() {
+            r(c.death)
+        } else {
+            V::Blank
+        };
+        let soft = match c.soft {
+            Soft::Material => 0,
+            Soft::MassAndTimeStep => 1,
+        };
+        w.keyword(kw);
+        w.card(kw, &ID_CARD, &[id(c.id)])?;
+        w.card(kw, &CONTACT_1, &c1)?;
+        w.card(
+            kw,
+            &CONTACT_2,
+            &[
+                r(f.fs),
+                r(f.fd),
+                r(f.dc),
+                V::Blank,
+                r(f.vdc),
+                V::Blank,
+                r(c.birth),
+                death,
+            ],
+        )?;
+        w.card(kw, &CONTACT_3, &[r(c.sfs), r(c.sfm)])?;
+        w.card(kw, &CONTACT_A, &[V::I(soft)])?;
+    }
+    for wall in &model.rigid_walls {
+        let mut kw = String::from("RIGIDWALL_PLANAR");
+        if matches!(wall.extent, WallExtent::Finite { .. }) {
+            kw.push_str("_FINITE");
+        }
+        let moving = match wall.motion {
+            WallMotion::Fixed => None,
+            WallMotion::Moving { mass, v } => Some((mass, v)),
+            WallMotion::Velocity(v) => {
+                return Err(StructuralError::InvalidModel {
+                    what: format!("rigid wall {} motion", wall.id),
+                    expected: "fixed or moving with a mass (*RIGIDWALL_PLANAR_MOVING) to be \
+                               written as a keyword"
+                        .into(),
+                    got: format!("a prescribed velocity {v:?} m/s"),
+                });
+            }
+        };
+        if moving.is_some() {
+            kw.push_str("_MOVING");
+        }
+        kw.push_str("_ID");
+        let nsid = node_set(w, &wall.nodes)?;
+        let (o, n) = (wall.origin, wall.normal);
+        w.keyword(&kw);
+        w.card(&kw, &ID_CARD, &[id(wall.id)])?;
+        w.card(&kw, &RIGIDWALL_1, &[nsid])?;
+        w.card(
+            &kw,
+            &RIGIDWALL_2,
+            &[
+                r(o[0]),
+                r(o[1]),
+                r(o[2]),
+                r(o[0] + n[0]),
+                r(o[1] + n[1]),
+                r(o[2] + n[2]),
+                r(wall.friction.fs),
+            ],
+        )?;
+        if let WallExtent::Finite { l, len_l, len_m } = wall.extent {
+            // XHEV YHEV ZHEV: the head of the edge vector, whose tail is XT YT ZT
+            w.card(
+                &kw,
+                &RIGIDWALL_FINITE,
+                &[
+                    r(o[0] + l[0]),
+                    r(o[1] + l[1]),
+                    r(o[2] + l[2]),
+                    r(len_l),
+                    r(len_m),
+                ],
+            )?;
+        }
+        if let Some((mass, v)) = moving {
+            w.card(&kw, &RIGIDWALL_MOVING, &[r(mass), r(v)])?;
+        }
+    }
+    Ok(())
 }
 
 fn invalid_index(what: &str, index: u64) -> StructuralError {
