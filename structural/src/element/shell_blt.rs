@@ -19,10 +19,10 @@ use super::hourglass;
 use super::params::PartParams;
 use super::{B, Lanes};
 use crate::coloring::Scatter;
-use crate::lane_math;
 use crate::material::Hardening;
 use crate::material::erosion;
 use crate::material::j2_plane_stress::{self, PlaneStress, PointIncrement, PointState};
+use crate::material::lane_hardening::{PowerLawLanes, ScalarLaw};
 
 /// Nodal coordinates and the four corners' values gathered into lanes.
 pub struct Corners {
@@ -247,80 +247,64 @@ pub fn material(
     let mut failed = [0u32; B];
     let mut work = [0.0; B];
     let mut plastic = [0.0; B];
-    let mut inc = PointIncrement {
-        deps_p: [0.0; B],
-        de_z: [0.0; B],
-        plastic_work: [0.0; B],
-    };
+    let mut inc = PointIncrement::default();
     for j in 0..3 {
         r.n[j] = [0.0; B];
         r.m[j] = [0.0; B];
     }
+    let mut power_law = match p.hardening {
+        Hardening::PowerLaw { n, eps_yp, .. } => Some(PowerLawLanes::new(n, eps_yp)),
+        _ => None,
+    };
+    let fail = p.erosion.map_or(f64::INFINITY, |r| r.failure_strain);
     for ip in 0..nip {
         let (zeta, w) = (p.zeta[ip], 0.5 * p.weight[ip]);
         let [s0, s1, s2] = &mut st.sig[3 * ip..3 * ip + 3] else {
             unreachable!()
         };
-        let ep = &mut st.eps_p[ip];
-        match &p.hardening {
-            Hardening::None => elastic_point(
+        if matches!(p.hardening, Hardening::None) {
+            elastic_point(
                 &el, zeta, w, s0, s1, s2, &st.thick, d, r, &mut dz, &mut work,
+            );
+            continue;
+        }
+        let mut de = [[0.0; B]; 3];
+        for i in 0..B {
+            let z = 0.5 * zeta * st.thick[i];
+            for j in 0..3 {
+                de[j][i] = d.membrane[j][i] + z * d.curvature[j][i];
+            }
+        }
+        let point = PointState {
+            sig: [s0, s1, s2],
+            eps_p: &mut st.eps_p[ip],
+            sig_y: &mut st.sig_y[ip],
+        };
+        match &mut power_law {
+            Some(law) => j2_plane_stress::update_lanes(&el, law, point, &de, &st.alive, &mut inc),
+            None => j2_plane_stress::update_lanes(
+                &el,
+                &mut ScalarLaw(&p.hardening),
+                point,
+                &de,
+                &st.alive,
+                &mut inc,
             ),
-            hard => {
-                let mut de = [[0.0; B]; 3];
-                for i in 0..B {
-                    let z = 0.5 * zeta * st.thick[i];
-                    for j in 0..3 {
-                        de[j][i] = d.membrane[j][i] + z * d.curvature[j][i];
-                    }
-                }
-                let old = [*s0, *s1, *s2];
-                let point = PointState {
-                    sig: [s0, s1, s2],
-                    eps_p: ep,
-                    sig_y: &mut st.sig_y[ip],
-                };
-                match *hard {
-                    Hardening::PowerLaw { k, n, eps_yp } => {
-                        let law = |e: f64| {
-                            let x = eps_yp + e;
-                            let s = k * lane_math::pow(x, n);
-                            (s, n * s / x)
-                        };
-                        let slope = |e: f64, sy: f64| n * sy / (eps_yp + e);
-                        j2_plane_stress::update_lanes(
-                            &el, law, slope, point, &de, &st.alive, &mut inc,
-                        );
-                    }
-                    _ => {
-                        let law = |e: f64| hard.yield_stress(e);
-                        let slope = |e: f64, _: f64| hard.yield_stress(e).1;
-                        j2_plane_stress::update_lanes(
-                            &el, law, slope, point, &de, &st.alive, &mut inc,
-                        );
-                    }
-                }
-                let (s0, s1, s2) = (&st.sig[3 * ip], &st.sig[3 * ip + 1], &st.sig[3 * ip + 2]);
-                let ep = &st.eps_p[ip];
-                let fail = p.erosion.map_or(f64::INFINITY, |r| r.failure_strain);
-                for i in 0..B {
-                    let h = st.thick[i];
-                    let z = 0.5 * zeta * h;
-                    let wh = w * h;
-                    let new = [s0[i], s1[i], s2[i]];
-                    work[i] += wh
-                        * 0.5
-                        * ((old[0][i] + new[0]) * de[0][i]
-                            + (old[1][i] + new[1]) * de[1][i]
-                            + (old[2][i] + new[2]) * de[2][i]);
-                    plastic[i] += wh * inc.plastic_work[i];
-                    failed[i] += (ep[i] >= fail) as u32;
-                    dz[i] += w * inc.de_z[i];
-                    for j in 0..3 {
-                        r.n[j][i] += wh * new[j];
-                        r.m[j][i] += wh * z * new[j];
-                    }
-                }
+        }
+        let (s0, s1, s2) = (&st.sig[3 * ip], &st.sig[3 * ip + 1], &st.sig[3 * ip + 2]);
+        let ep = &st.eps_p[ip];
+        for i in 0..B {
+            let h = st.thick[i];
+            let z = 0.5 * zeta * h;
+            let wh = w * h;
+            let new = [s0[i], s1[i], s2[i]];
+            work[i] += wh * inc.work[i];
+            plastic[i] += wh * inc.plastic_work[i];
+            failed[i] += (ep[i] >= fail) as u32;
+            dz[i] += w * inc.de_z[i];
+            for j in 0..3 {
+                r.n[j][i] += wh * new[j];
+                r.m[j][i] += wh * z * new[j];
             }
         }
     }

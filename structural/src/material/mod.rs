@@ -5,5 +5,6 @@
 pub mod erosion;
 pub mod hardening;
 pub mod j2_plane_stress;
+pub mod lane_hardening;
 
 pub use hardening::Hardening;
