@@ -134,6 +134,81 @@ pub fn shell_loop(
     })
 }
 
+/// OpenRadioss with its Belytschko–Tsay shell, whole run on one thread, built and run on this
+/// machine kind: µs per element-cycle (STYLE §3).
+pub const OPENRADIOSS_US: f64 = 0.475;
+
+/// Issue 4's target for one core: µs per element-cycle (stretch 0.15).
+pub const TARGET_US: f64 = 0.25;
+
+/// The lines that `shipcosim bench fe` and `cargo bench` print for a 1-thread run `one` and an
+/// optional 2-thread run `two`: each run's cost, the 1-thread cost against OpenRadioss and the
+/// target, and the scaling. Wall-clock figures only mean something on an otherwise idle machine;
+/// the CPU figures (all threads' time on a core, per element-cycle) do not grow when other
+/// processes share the cores, so the ratios use them, and the scaling is given both from the
+/// wall clock and as 2 · CPU₁ / CPU₂ (the speed-up two free cores would give: the second
+/// thread's spinning and memory stalls count, descheduling does not). `load` is the 1-minute
+/// load average during the runs, printed so that a reader can judge the wall figures.
+pub fn shell_loop_report(
+    one: &ShellLoopFigures,
+    two: Option<&ShellLoopFigures>,
+    load: Option<f64>,
+) -> Vec<String> {
+    let cpu = |f: &ShellLoopFigures| f.step_cpu_us.unwrap_or(f.step_us * f.threads as f64);
+    let mut lines = Vec::new();
+    for f in std::iter::once(one).chain(two) {
+        lines.push(format!(
+            "{} shells, {} steps, {} thread(s), {} driver: {:.3} µs CPU·core per element-cycle \
+             (whole step; wall: element loop {:.3} µs, whole step {:.3} µs), plastic points {:.0} %",
+            f.elements,
+            f.steps,
+            f.threads,
+            f.driver,
+            cpu(f),
+            f.element_us,
+            f.step_us,
+            100.0 * f.plastic_fraction
+        ));
+    }
+    let c1 = cpu(one);
+    lines.push(format!(
+        "1 thread: {:.3} µs per element-cycle = {:.2} × OpenRadioss ({OPENRADIOSS_US} µs, \
+         Belytschko-Tsay shell, whole run, 1 thread), {:.2} × the target ({TARGET_US} µs)",
+        c1,
+        c1 / OPENRADIOSS_US,
+        c1 / TARGET_US
+    ));
+    if let Some(t) = two {
+        lines.push(format!(
+            "scaling 1 → {} threads: {:.2}× from CPU time (2 · CPU₁ / CPU₂), {:.2}× wall \
+             (element loop {:.2}×); target ≥ 1.8×",
+            t.threads,
+            t.threads as f64 * c1 / cpu(t),
+            one.step_us / t.step_us,
+            one.element_us / t.element_us
+        ));
+    }
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    lines.push(match load {
+        Some(l) => format!(
+            "load average {l:.2} on {cores} cores during the runs (wall figures are only \
+             meaningful below ~0.5)"
+        ),
+        None => format!("{cores} cores; load average unavailable"),
+    });
+    lines
+}
+
+/// The 1-minute load average (Linux /proc/loadavg).
+pub fn load_average() -> Option<f64> {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
 /// Figures of the contact benchmark ([`contact_tube`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactFigures {

@@ -3,16 +3,42 @@
 use clap::Subcommand;
 
 use super::CliError;
-use super::fe;
 
 #[derive(Subcommand, Debug)]
 pub enum BenchCommand {
     /// The structural shell loop: a plate of BLT shells with power-law plasticity, µs per
     /// element-cycle on 1 and 2 threads.
-    Fe(fe::BenchFeArgs),
+    Fe(BenchFeArgs),
     /// Contact in the tube-crushing case (issue 5): µs per element-cycle of the element and
     /// contact passes, with and without self-contact, on 1 and 2 threads.
     Contact(BenchContactArgs),
+}
+
+/// `shipcosim bench fe` options.
+#[derive(clap::Args, Debug)]
+pub struct BenchFeArgs {
+    /// Shells in the plate.
+    #[arg(long, default_value_t = 100_000)]
+    pub elements: usize,
+    /// Timed steps.
+    #[arg(long, default_value_t = 50)]
+    pub steps: usize,
+}
+
+/// `shipcosim bench fe`: µs per element-cycle on 1 and 2 threads, against OpenRadioss and the
+/// target, and the scaling ([`structural::bench::shell_loop_report`]).
+fn bench_fe(a: BenchFeArgs) -> Result<(), CliError> {
+    let run = |threads| {
+        structural::bench::shell_loop(a.elements, a.steps, threads, true)
+            .map_err(CliError::simulation)
+    };
+    let one = run(1)?;
+    let two = run(2)?;
+    let load = structural::bench::load_average();
+    for line in structural::bench::shell_loop_report(&one, Some(&two), load) {
+        println!("{line}");
+    }
+    Ok(())
 }
 
 /// `shipcosim bench contact` options.
@@ -57,7 +83,7 @@ fn bench_contact(a: BenchContactArgs) -> Result<(), CliError> {
 
 pub fn execute(command: BenchCommand) -> Result<(), CliError> {
     match command {
-        BenchCommand::Fe(a) => fe::bench(a),
+        BenchCommand::Fe(a) => bench_fe(a),
         BenchCommand::Contact(a) => bench_contact(a),
     }
 }

@@ -1,5 +1,5 @@
 //! `shipcosim fe run DECK.k [--out DIR]`: run an LS-DYNA keyword deck in the structural solver
-//! alone, with a progress bar; `shipcosim fe plot OUTDIR` ([`super::fe_plot`]); `shipcosim bench fe`: the shell-loop benchmark.
+//! alone, with a progress bar; `shipcosim fe plot OUTDIR` ([`super::fe_plot`]).
 
 use std::path::PathBuf;
 
@@ -88,48 +88,5 @@ fn run(args: FeRunArgs) -> Result<(), CliError> {
         s.added_mass,
         out.display()
     );
-    Ok(())
-}
-
-#[derive(Args, Debug)]
-pub struct BenchFeArgs {
-    /// Shells in the plate.
-    #[arg(long, default_value_t = 100_000)]
-    pub elements: usize,
-    /// Timed steps.
-    #[arg(long, default_value_t = 50)]
-    pub steps: usize,
-}
-
-/// `shipcosim bench fe`: µs per element-cycle on 1 and 2 threads and the scaling.
-pub fn bench(args: BenchFeArgs) -> Result<(), CliError> {
-    let mut one: Option<structural::bench::ShellLoopFigures> = None;
-    for threads in [1, 2] {
-        let f = structural::bench::shell_loop(args.elements, args.steps, threads, true)
-            .map_err(CliError::simulation)?;
-        let cpu = f
-            .step_cpu_us
-            .map_or("n/a".to_string(), |c| format!("{c:.3}"));
-        println!(
-            "{} shells, {} steps, {} thread(s), {} driver: element loop {:.3} µs/element-cycle (wall), whole step {:.3} µs (wall), {} µs CPU·core, plastic points {:.0} %",
-            f.elements,
-            f.steps,
-            f.threads,
-            f.driver,
-            f.element_us,
-            f.step_us,
-            cpu,
-            100.0 * f.plastic_fraction
-        );
-        if let Some(o) = one {
-            println!(
-                "scaling 1 → 2 threads (wall): element loop {:.2}×, whole step {:.2}×",
-                o.element_us / f.element_us,
-                o.step_us / f.step_us
-            );
-        }
-        one = Some(f);
-    }
-    println!("anchor: OpenRadioss Belytschko-Tsay shell, 0.475 µs per element-cycle (1 thread)");
     Ok(())
 }
