@@ -1,8 +1,8 @@
-//! Race-free parallel force assembly (the idea of `fenris-paradis/src/coloring.rs`): batches are
-//! coloured greedily so that two batches of one colour share no node; then each colour's
-//! batches run in parallel and scatter straight into the nodal force array. Every node adds its
-//! contributions in colour order (and, within a batch, lane order), so the forces are bitwise
-//! identical for any thread count.
+//! Race-free parallel force assembly (the idea of `fenris-paradis/src/coloring.rs`): runs of
+//! consecutive batches (chunks) are coloured greedily so that two chunks of one colour share no
+//! node; then each colour's chunks run in parallel and scatter straight into the nodal force
+//! array. Every node adds its contributions in colour order (and, within a chunk, batch and lane
+//! order), so the forces are bitwise identical for any thread count.
 //!
 //! This file holds the crate's one `unsafe` block for memory: the shared node writer of
 //! [`Scatter::add`].
@@ -12,31 +12,35 @@ use std::ops::Range;
 
 use rayon::prelude::*;
 
-use crate::element::B;
 use crate::element::batch::BatchTopo;
 
-/// Greedy colouring of batches by shared nodes: each batch takes the lowest colour no earlier
-/// batch touching one of its nodes has (at most 64 colours; a batch that finds none free gets a
-/// colour of its own beyond them, which is still race-free because it is alone).
-pub fn greedy_colours(topos: &[BatchTopo], n_nodes: usize) -> Vec<usize> {
+/// Most batches in a chunk (see [`Coloring`]): 16 batches of 64 shells, about 1000 elements,
+/// whose nodes (72 B of coordinates and velocities, 48 B of forces each) stay in the L2 cache
+/// while the chunk runs.
+const CHUNK: usize = 16;
+
+/// Greedy colouring of node sets: each set takes the lowest colour no earlier set sharing one of
+/// its nodes has (at most 64 colours; a set that finds none free gets a colour of its own beyond
+/// them, which is still race-free because it is alone). `nodes(k)` lists set k's nodes.
+fn greedy_colours<'a, I: Iterator<Item = usize>>(
+    n_sets: usize,
+    n_nodes: usize,
+    nodes: impl Fn(usize) -> I + 'a,
+) -> Vec<usize> {
     let mut used = vec![0u64; n_nodes];
-    let mut colour = Vec::with_capacity(topos.len());
+    let mut colour = Vec::with_capacity(n_sets);
     let mut extra = 64;
-    for t in topos {
+    for k in 0..n_sets {
         let mut mask = 0u64;
-        for c in 0..4 {
-            for i in 0..B {
-                mask |= used[t.nodes[c][i] as usize];
-            }
+        for n in nodes(k) {
+            mask |= used[n];
         }
-        let k = (!mask).trailing_zeros() as usize;
-        if k < 64 {
-            for c in 0..4 {
-                for i in 0..B {
-                    used[t.nodes[c][i] as usize] |= 1 << k;
-                }
+        let c = (!mask).trailing_zeros() as usize;
+        if c < 64 {
+            for n in nodes(k) {
+                used[n] |= 1 << c;
             }
-            colour.push(k);
+            colour.push(c);
         } else {
             colour.push(extra);
             extra += 1;
@@ -45,34 +49,63 @@ pub fn greedy_colours(topos: &[BatchTopo], n_nodes: usize) -> Vec<usize> {
     colour
 }
 
-/// Colour groups of batches sorted by colour: `groups[g]` is the range of batch indices of
-/// colour g. Built only from batches that it has checked.
+/// Nodes of the batches `range` of `topos` (with repeats).
+fn chunk_nodes(topos: &[BatchTopo], range: Range<usize>) -> impl Iterator<Item = usize> + '_ {
+    topos[range]
+        .iter()
+        .flat_map(|t| t.nodes.iter().flat_map(|c| c.iter().map(|&n| n as usize)))
+}
+
+/// The order of the element pass: runs of consecutive batches (chunks) that one worker does
+/// one after the other, in mesh order, so that a node's corners are computed close together
+/// in time and its data stays in cache; and colour groups of chunks that share no node, whose
+/// chunks run in parallel. Built only from batches that it has checked.
 #[derive(Debug, Clone)]
 pub struct Coloring {
+    /// Batch ranges of the chunks, sorted by colour.
+    chunks: Vec<Range<usize>>,
+    /// Ranges of chunk indices of one colour each.
     groups: Vec<Range<usize>>,
     n_batches: usize,
 }
 
 impl Coloring {
-    /// Sorts `topos` (and `states` alike) by colour and records the groups.
+    /// Cuts `topos` (in their given, mesh-local order) into chunks of up to [`CHUNK`] batches —
+    /// fewer for small models, so that a colour still has several chunks; the chunk size
+    /// depends on the batch count only, never on the thread count — colours the chunks by
+    /// shared nodes, and sorts `topos` (and `states` alike) by colour, chunk by chunk.
     pub fn build<S>(topos: &mut Vec<BatchTopo>, states: &mut Vec<S>, n_nodes: usize) -> Coloring {
-        let colour = greedy_colours(topos, n_nodes);
-        let mut order: Vec<usize> = (0..topos.len()).collect();
-        order.sort_by_key(|&b| colour[b]);
+        let nb = topos.len();
+        let size = (nb / 16).clamp(1, CHUNK);
+        let cut: Vec<Range<usize>> = (0..nb.div_ceil(size))
+            .map(|k| k * size..((k + 1) * size).min(nb))
+            .collect();
+        let colour = {
+            let t: &[BatchTopo] = topos;
+            greedy_colours(cut.len(), n_nodes, |k| chunk_nodes(t, cut[k].clone()))
+        };
+        let mut order: Vec<usize> = (0..cut.len()).collect();
+        order.sort_by_key(|&k| colour[k]);
         let mut t: Vec<Option<BatchTopo>> = std::mem::take(topos).into_iter().map(Some).collect();
         let mut s: Vec<Option<S>> = std::mem::take(states).into_iter().map(Some).collect();
+        let mut chunks = Vec::with_capacity(cut.len());
         let mut groups: Vec<Range<usize>> = Vec::new();
-        for (k, &b) in order.iter().enumerate() {
-            topos.push(t[b].take().expect("each batch once"));
-            states.push(s[b].take().expect("each batch once"));
+        for (j, &k) in order.iter().enumerate() {
+            let first = topos.len();
+            for b in cut[k].clone() {
+                topos.push(t[b].take().expect("each batch once"));
+                states.push(s[b].take().expect("each batch once"));
+            }
+            chunks.push(first..topos.len());
             match groups.last_mut() {
-                Some(g) if colour[order[g.start]] == colour[b] => g.end = k + 1,
-                _ => groups.push(k..k + 1),
+                Some(g) if colour[order[g.start]] == colour[k] => g.end = j + 1,
+                _ => groups.push(j..j + 1),
             }
         }
         let coloring = Coloring {
+            chunks,
             groups,
-            n_batches: topos.len(),
+            n_batches: nb,
         };
         debug_assert!(
             coloring.is_disjoint(topos, n_nodes),
@@ -81,34 +114,27 @@ impl Coloring {
         coloring
     }
 
-    /// Colour groups (ranges of batch indices).
-    pub fn groups(&self) -> &[Range<usize>] {
-        &self.groups
-    }
-
-    /// True when no two batches of one group touch the same node.
+    /// True when no two chunks of one colour touch the same node.
     pub fn is_disjoint(&self, topos: &[BatchTopo], n_nodes: usize) -> bool {
         let mut owner = vec![usize::MAX; n_nodes];
         for g in &self.groups {
-            for b in g.clone() {
-                for c in 0..4 {
-                    for i in 0..B {
-                        let n = topos[b].nodes[c][i] as usize;
-                        if owner[n] != usize::MAX && owner[n] != b && g.contains(&owner[n]) {
-                            return false;
-                        }
-                        owner[n] = b;
+            for k in g.clone() {
+                for n in chunk_nodes(topos, self.chunks[k].clone()) {
+                    if owner[n] != usize::MAX && owner[n] != k && g.contains(&owner[n]) {
+                        return false;
                     }
+                    owner[n] = k;
                 }
             }
         }
         true
     }
 
-    /// Runs `kernel` on every batch, colour group after colour group, the batches of a group in
-    /// parallel on the current rayon pool. Each call gets its batch, its state and a [`Scatter`]
-    /// that adds into `forces` at the batch's own corner nodes only.
-    /// `scratch` makes a worker's scratch buffers, once per rayon task rather than per batch.
+    /// Runs `kernel` on every batch, colour group after colour group, the chunks of a group in
+    /// parallel on the current rayon pool and the batches of a chunk in order. Each call gets
+    /// its batch, its state and a [`Scatter`] that adds into `forces` at the batch's own corner
+    /// nodes only. `scratch` makes a worker's scratch buffers, once per rayon task rather than
+    /// per batch.
     pub fn for_each_batch<S: Send, T>(
         &self,
         topos: &[BatchTopo],
@@ -124,18 +150,29 @@ impl Coloring {
         let len = forces.len();
         // The address travels to the workers as an integer; only Scatter::add dereferences it.
         let base = forces.as_mut_ptr() as usize;
+        let mut rest = states;
+        let mut done = 0;
         for g in &self.groups {
-            states[g.clone()]
-                .par_iter_mut()
-                .zip(&topos[g.clone()])
-                .for_each_init(&scratch, |s, (st, topo)| {
-                    let mut out = Scatter {
-                        base: base as *mut [f64; 6],
-                        len,
-                        topo,
-                        _forces: PhantomData,
-                    };
-                    kernel(topo, st, s, &mut out);
+            // the group's chunks are consecutive: split their states off one by one
+            let mut work: Vec<(&[BatchTopo], &mut [S])> = Vec::with_capacity(g.len());
+            for k in g.clone() {
+                let r = self.chunks[k].clone();
+                let (head, tail) = std::mem::take(&mut rest).split_at_mut(r.end - done);
+                work.push((&topos[r.clone()], &mut head[r.start - done..]));
+                rest = tail;
+                done = r.end;
+            }
+            work.into_par_iter()
+                .for_each_init(&scratch, |s, (chunk_topos, chunk_states)| {
+                    for (topo, st) in chunk_topos.iter().zip(chunk_states.iter_mut()) {
+                        let mut out = Scatter {
+                            base: base as *mut [f64; 6],
+                            len,
+                            topo,
+                            _forces: PhantomData,
+                        };
+                        kernel(topo, st, s, &mut out);
+                    }
                 });
         }
     }
@@ -158,9 +195,10 @@ impl Scatter<'_> {
         let n = self.topo.nodes[corner][lane] as usize;
         assert!(n < self.len);
         // SAFETY: `n` is in bounds (checked above) and a node of `self.topo`, the batch this
-        // Scatter was made for. Batches running concurrently belong to one colour group, whose node
-        // sets are disjoint (greedy_colours, re-checked by Coloring::is_disjoint in debug
-        // builds), so no other thread reads or writes this element now.
+        // Scatter was made for. Batches running concurrently belong to different chunks of one
+        // colour group, whose node sets are disjoint (greedy_colours, re-checked by
+        // Coloring::is_disjoint in debug builds), and the batches of one chunk run one after
+        // another on one worker, so no other thread reads or writes this element now.
         let f = unsafe { &mut *self.base.add(n) };
         for j in 0..6 {
             f[j] += value[j];
