@@ -1160,7 +1160,7 @@ fn contacts_and_rigid_walls_round_trip() {
         );
     }
     // the written deck runs (with the stiffness hourglass form on every part, which the BLT
-    // shell requires): the solver builds the interfaces, two passes, one, one
+    // shell requires) with its three interfaces
     let mut runnable = b.clone();
     for p in &mut runnable.parts {
         p.hourglass = None;

@@ -420,21 +420,8 @@ pub fn write_deck(model: &Model, options: &WriteOptions) -> Result<String, Struc
     }
 
     // Sets.
-    let node_id = |n: usize| -> Result<V, StructuralError> {
-        model
-            .mesh
-            .node_ids
-            .get(n)
-            .map(|&i| id(i))
-            .ok_or_else(|| invalid_index("node", n as u64))
-    };
-    let part_id = |p: usize| -> Result<V, StructuralError> {
-        model
-            .parts
-            .get(p)
-            .map(|p| id(p.id))
-            .ok_or_else(|| invalid_index("part", p as u64))
-    };
+    let node_id = |n: usize| node_id(model, n);
+    let part_id = |p: usize| part_id(model, p);
     for s in &model.node_sets {
         w.keyword("SET_NODE_LIST");
         w.card("SET_NODE_LIST", &SET_NODE_1, &[id(s.id)])?;
@@ -624,25 +611,16 @@ pub fn write_deck(model: &Model, options: &WriteOptions) -> Result<String, Struc
 fn write_contacts(w: &mut Writer, model: &Model) -> Result<(), StructuralError> {
     let mut next_node_set = model.node_sets.iter().map(|s| s.id).max().unwrap_or(0) + 1;
     let mut next_part_set = model.part_sets.iter().map(|s| s.id).max().unwrap_or(0) + 1;
-    let node_ids = |nodes: &[usize]| -> Result<Vec<V>, StructuralError> {
-        nodes
-            .iter()
-            .map(|&n| {
-                model
-                    .mesh
-                    .node_ids
-                    .get(n)
-                    .map(|&i| id(i))
-                    .ok_or_else(|| invalid_index("contact or wall node", n as u64))
-            })
-            .collect()
-    };
     let mut node_set = |w: &mut Writer, nodes: &[usize]| -> Result<V, StructuralError> {
         let sid = next_node_set;
         next_node_set += 1;
         w.keyword("SET_NODE_LIST");
         w.card("SET_NODE_LIST", &SET_NODE_1, &[id(sid)])?;
-        for chunk in node_ids(nodes)?.chunks(8) {
+        let ids = nodes
+            .iter()
+            .map(|&n| node_id(model, n))
+            .collect::<Result<Vec<_>, _>>()?;
+        for chunk in ids.chunks(8) {
             w.card("SET_NODE_LIST", &SET_NODE_2, chunk)?;
         }
         Ok(id(sid))
@@ -652,13 +630,7 @@ fn write_contacts(w: &mut Writer, model: &Model) -> Result<(), StructuralError> 
         next_part_set += 1;
         let v = parts
             .iter()
-            .map(|&p| {
-                model
-                    .parts
-                    .get(p)
-                    .map(|p| id(p.id))
-                    .ok_or_else(|| invalid_index("contact part", p as u64))
-            })
+            .map(|&p| part_id(model, p))
             .collect::<Result<Vec<_>, _>>()?;
         w.keyword("SET_PART_LIST");
         w.card("SET_PART_LIST", &SET_NODE_1, &[id(sid)])?;
@@ -776,6 +748,25 @@ fn write_contacts(w: &mut Writer, model: &Model) -> Result<(), StructuralError> 
         }
     }
     Ok(())
+}
+
+/// The user id of node index `n`.
+fn node_id(model: &Model, n: usize) -> Result<V, StructuralError> {
+    model
+        .mesh
+        .node_ids
+        .get(n)
+        .map(|&i| id(i))
+        .ok_or_else(|| invalid_index("node", n as u64))
+}
+
+/// The user id of part index `p`.
+fn part_id(model: &Model, p: usize) -> Result<V, StructuralError> {
+    model
+        .parts
+        .get(p)
+        .map(|p| id(p.id))
+        .ok_or_else(|| invalid_index("part", p as u64))
 }
 
 fn invalid_index(what: &str, index: u64) -> StructuralError {
