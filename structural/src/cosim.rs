@@ -248,6 +248,7 @@ pub struct CoSim {
     outputs: [f64; N_OUTPUTS],
     length: f64,
     energy: f64,
+    solver_seconds: f64,
 }
 
 impl CoSim {
@@ -285,6 +286,7 @@ impl CoSim {
             outputs: [0.0; N_OUTPUTS],
             length,
             energy,
+            solver_seconds: 0.0,
         };
         s.update_energies();
         Ok(s)
@@ -298,6 +300,12 @@ impl CoSim {
     /// Current time [s].
     pub fn time(&self) -> f64 {
         self.solver.time()
+    }
+
+    /// Wall-clock time spent advancing the FE solver in [`CoSim::do_step`] so far [s]: the
+    /// rest of a coupled run's time is coupling overhead, hydro and output.
+    pub fn solver_seconds(&self) -> f64 {
+        self.solver_seconds
     }
 
     /// The solver inside (for output and inspection).
@@ -362,7 +370,9 @@ impl CoSim {
         };
         self.solver.drive_rigid_body(self.body, v, w);
         self.solver.take_rigid_force(self.body);
+        let start = std::time::Instant::now();
         self.solver.advance_to(t + h)?;
+        self.solver_seconds += start.elapsed().as_secs_f64();
         let f = self.solver.take_rigid_force(self.body);
         let fs = self.solver.model().units.force_to_si();
         let to_body = self.solver.rigid_body(self.body).rotation.inverse();

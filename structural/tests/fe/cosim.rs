@@ -63,6 +63,8 @@ fn rigid_part_driven_by_the_master_feels_the_strip() {
     let v_max = 0.02;
     let mut delta = 0.0;
     let mut time = 0.0;
+    let wall = std::time::Instant::now();
+    assert_eq!(s.solver_seconds(), 0.0);
     for k in 0..60 {
         let v = v_max * (k as f64 / 20.0).min(1.0);
         s.set_real(vx, v).unwrap();
@@ -70,6 +72,12 @@ fn rigid_part_driven_by_the_master_feels_the_strip() {
         time += h;
         delta += v * h;
     }
+    // the FE share of the run's time is measured inside it: > 0 and within the wall time
+    let fe = s.solver_seconds();
+    assert!(
+        fe > 0.0 && fe <= wall.elapsed().as_secs_f64(),
+        "FE time {fe} s"
+    );
     let centre = s.solver().rigid_body(0).centre.x;
     assert!(
         (centre - x0 - delta).abs() < 1e-12,
