@@ -41,7 +41,8 @@ pub const STRUCTURE: &str = "structure";
 /// How to run a case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CaseOptions {
-    /// Element size of the bow.
+    /// Element size of the bow and of a deformable struck object (`Paper`: the paper's 120 mm
+    /// bow and 90 mm column, §3.1–3.2; `Coarse`: 300 mm for both).
     pub mesh: MeshSize,
     /// Single-surface contact of the bow and of a deformable struck object (folds touching
     /// each other).

@@ -34,7 +34,8 @@ pub const CLEARANCE: f64 = 0.02;
 /// Options of the structural model of a case.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelOptions {
-    /// Element size of the bow.
+    /// Element size of the bow and of a deformable struck object (`Paper`: the paper's 120 mm
+    /// bow and 90 mm column, §3.1–3.2; `Coarse`: 300 mm for both).
     pub mesh: MeshSize,
     /// Single-surface contact of the deformable bow and of a deformable struck object, one
     /// interface each (folds touching each other).
