@@ -310,7 +310,16 @@ pub fn update_lanes<L: LaneLaw>(
         return;
     }
     law.prepare(eps_p);
+    // first Newton step from Δγ = 0 in closed form: there f̄² = m0, f̄²' = −2 m1, σ_y is the
+    // stored one and λ = 0, so Δγ₁ = (σ_vm − σ_y) m0 / (σ_y m1 + ⅔ H σ_vm m0)
     let mut dg = [0.0; B];
+    for i in 0..B {
+        let y = law.at_start(i, eps_p[i], sig_y[i]);
+        let q = (1.5 * t.m0[i]).sqrt();
+        let num = (q - y.sig_y) * t.m0[i] * y.h_den;
+        let den = y.sig_y * t.m1[i] * y.h_den + 2.0 / 3.0 * y.h_num * q * t.m0[i];
+        dg[i] = if t.plastic[i] { num / den } else { 0.0 };
+    }
     let mut next = [0.0; B];
     for _ in 0..30 {
         let mut sweep = newton_sweep::<false, L>(k1, k2, law, &t, eps_p, sig_y, &dg, &mut next);

@@ -47,6 +47,9 @@ pub trait LaneLaw {
     /// `sig_y0`. With `EXACT` false the law may use a fast form that holds for small `lam`
     /// only; it sets [`YieldPoint::far`] when `lam` is beyond it.
     fn at<const EXACT: bool>(&self, i: usize, eps_p: f64, sig_y0: f64, lam: f64) -> YieldPoint;
+
+    /// σ_y and H at ε̄_p^n itself (λ = 0) of lane `i`.
+    fn at_start(&self, i: usize, eps_p: f64, sig_y0: f64) -> YieldPoint;
 }
 
 /// The power law σ_y = k (ε_yp + ε̄_p)^n in the relative form of the module doc.
@@ -118,6 +121,16 @@ impl LaneLaw for PowerLawLanes {
             far,
         }
     }
+
+    #[inline(always)]
+    fn at_start(&self, i: usize, _eps_p: f64, sig_y0: f64) -> YieldPoint {
+        YieldPoint {
+            sig_y: sig_y0,
+            h_num: self.n * sig_y0,
+            h_den: self.x0[i],
+            far: false,
+        }
+    }
 }
 
 /// Any other law through its scalar [`Hardening::yield_stress`] (the piecewise-linear curve):
@@ -138,6 +151,11 @@ impl LaneLaw for ScalarLaw<'_> {
             h_den: 1.0,
             far: false,
         }
+    }
+
+    #[inline(always)]
+    fn at_start(&self, i: usize, eps_p: f64, sig_y0: f64) -> YieldPoint {
+        self.at::<true>(i, eps_p, sig_y0, 0.0)
     }
 }
 
