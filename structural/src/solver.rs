@@ -20,6 +20,7 @@
 //! are the shells of part sets, and [`Solver::shell_alive`] tells which have eroded.
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use rayon::prelude::*;
 
 use crate::coloring::Coloring;
 use crate::contact::interface::Contacts;
@@ -451,13 +452,15 @@ impl Solver {
         let (x, v) = (&self.x, &self.v);
         let (topos, states, f, coloring) =
             (&self.topos, &mut self.states, &mut self.f, &self.coloring);
+        // `f` is zero here: Solver::new makes it so, and the node update of each step clears
+        // it after use
         self.pool.install(|| {
-            f.iter_mut().for_each(|n| *n = [0.0; 6]);
             coloring.for_each_batch(topos, states, f, Scratch::new, |topo, st, scratch, out| {
                 let p = params[topo.part]
                     .as_ref()
                     .expect("batches hold deformable parts only");
                 driver(topo, p, st, x, v, dt, scratch, out);
+                st.sum_energies(topo);
             });
         });
         self.element_seconds += start.elapsed().as_secs_f64();
@@ -495,24 +498,16 @@ impl Solver {
         out
     }
 
-    /// Sums of element energies: (internal, plastic, hourglass, eroded) [J].
+    /// Sums of element energies: (internal, plastic, hourglass, eroded) [J], from the batches'
+    /// sums of the last element pass.
     fn element_energies(&self) -> (f64, f64, f64, f64) {
-        let (mut ie, mut pw, mut hg, mut er) = (0.0, 0.0, 0.0, 0.0);
-        for (t, s) in self.topos.iter().zip(&self.states) {
-            for i in 0..B {
-                if !t.real[i] {
-                    continue;
-                }
-                if s.alive[i] != 0.0 {
-                    ie += s.e_int[i];
-                    pw += s.e_plastic[i];
-                    hg += s.e_hg[i];
-                } else {
-                    er += s.e_int[i] + s.e_hg[i];
-                }
+        let mut e = [0.0; 4];
+        for s in &self.states {
+            for k in 0..4 {
+                e[k] += s.energy[k];
             }
         }
-        (ie, pw, hg, er)
+        (e[0], e[1], e[2], e[3])
     }
 
     /// One central-difference step from t^n to t^{n+1} (module doc). Records the energies at
@@ -572,46 +567,28 @@ impl Solver {
             let u = self.v[l.node][l.dof];
             work += load_value(curves, l, t) * 0.5 * dtp * u;
         }
-        for n in 0..self.x.len() {
-            if self.rigid_of[n] != NOT_RIGID {
-                continue;
-            }
-            let m = self.mass[n];
-            let j = self.inertia[n];
-            let old = self.v[n];
-            let mut u = old;
-            if m > 0.0 {
-                for k in 0..3 {
-                    u[k] += fnet[n][k] / m * dt_avg;
-                    u[3 + k] += fnet[n][3 + k] / j * dt_avg;
-                }
-            }
-            if self.prescribed[n] != NOT_RIGID {
-                let (dofs, value) = self.prescribed_v[self.prescribed[n] as usize];
-                for k in 0..6 {
-                    if dofs >> k & 1 == 1 && dt_avg > 0.0 {
-                        let mk = if k < 3 { m } else { j };
-                        let reaction = mk * (value[k] - u[k]) / dt_avg;
-                        work += reaction * 0.5 * (old[k] + value[k]) * dt_avg;
-                        u[k] = value[k];
-                    } else if dofs >> k & 1 == 1 {
-                        u[k] = value[k];
-                    }
-                }
-            }
-            let fx = self.fixed[n];
-            if fx != 0 {
-                for k in 0..6 {
-                    if fx >> k & 1 == 1 {
-                        u[k] = 0.0;
-                    }
-                }
-            }
-            for k in 0..3 {
-                ke += 0.5 * m * old[k] * u[k] + 0.5 * j * old[3 + k] * u[3 + k];
-                self.x[n][k] += dt * u[k];
-            }
-            self.v[n] = u;
+        let nodes = NodeUpdate {
+            mass: &self.mass,
+            inertia: &self.inertia,
+            fixed: &self.fixed,
+            rigid_of: &self.rigid_of,
+            prescribed: &self.prescribed,
+            prescribed_v: &self.prescribed_v,
+            dt,
+            dt_avg,
+        };
+        let (x, v) = (&mut self.x, &mut self.v);
+        let partial: Vec<(f64, f64)> = self.pool.install(|| {
+            x.par_chunks_mut(NODE_CHUNK)
+                .zip(v.par_chunks_mut(NODE_CHUNK))
+                .zip(fnet.par_chunks_mut(NODE_CHUNK))
+                .enumerate()
+                .map(|(c, ((x, v), f))| nodes.advance(c * NODE_CHUNK, x, v, f))
+                .collect()
+        });
+        for (k, w) in partial {
+            ke += k;
+            work += w;
         }
         for l in &self.loads {
             let u = self.v[l.node][l.dof];
@@ -668,6 +645,85 @@ impl Solver {
         }
         self.time = self.time.max(t_end);
         Ok(())
+    }
+}
+
+/// Nodes per task of the parallel node update: a fixed size, so that the partial sums of the
+/// kinetic energy and the external work, added in chunk order, do not depend on the thread
+/// count.
+const NODE_CHUNK: usize = 4096;
+
+/// The solver's per-node constants that the central-difference node update reads.
+struct NodeUpdate<'a> {
+    mass: &'a [f64],
+    inertia: &'a [f64],
+    fixed: &'a [u8],
+    rigid_of: &'a [u32],
+    prescribed: &'a [u32],
+    prescribed_v: &'a [(u8, [f64; 6])],
+    dt: f64,
+    dt_avg: f64,
+}
+
+impl NodeUpdate<'_> {
+    /// Advances the deformable nodes `first..first + x.len()` (module doc: v^{n+½} from the
+    /// net force `f`, then prescribed and fixed dofs, then x^{n+1}) and clears `f` for the next
+    /// element pass (rigid-body nodes too; their bodies move them). Returns this chunk's
+    /// kinetic energy ½ m v^{n−½}·v^{n+½} [J] and the work of the prescribed-velocity
+    /// reactions [J].
+    fn advance(
+        &self,
+        first: usize,
+        x: &mut [[f64; 3]],
+        v: &mut [[f64; 6]],
+        f: &mut [[f64; 6]],
+    ) -> (f64, f64) {
+        let (dt, dt_avg) = (self.dt, self.dt_avg);
+        let (mut ke, mut work) = (0.0, 0.0);
+        for k in 0..x.len() {
+            let n = first + k;
+            let fnet = std::mem::replace(&mut f[k], [0.0; 6]);
+            if self.rigid_of[n] != NOT_RIGID {
+                continue;
+            }
+            let m = self.mass[n];
+            let j = self.inertia[n];
+            let old = v[k];
+            let mut u = old;
+            if m > 0.0 {
+                for d in 0..3 {
+                    u[d] += fnet[d] / m * dt_avg;
+                    u[3 + d] += fnet[3 + d] / j * dt_avg;
+                }
+            }
+            if self.prescribed[n] != NOT_RIGID {
+                let (dofs, value) = self.prescribed_v[self.prescribed[n] as usize];
+                for d in 0..6 {
+                    if dofs >> d & 1 == 1 && dt_avg > 0.0 {
+                        let md = if d < 3 { m } else { j };
+                        let reaction = md * (value[d] - u[d]) / dt_avg;
+                        work += reaction * 0.5 * (old[d] + value[d]) * dt_avg;
+                        u[d] = value[d];
+                    } else if dofs >> d & 1 == 1 {
+                        u[d] = value[d];
+                    }
+                }
+            }
+            let fx = self.fixed[n];
+            if fx != 0 {
+                for d in 0..6 {
+                    if fx >> d & 1 == 1 {
+                        u[d] = 0.0;
+                    }
+                }
+            }
+            for d in 0..3 {
+                ke += 0.5 * m * old[d] * u[d] + 0.5 * j * old[3 + d] * u[3 + d];
+                x[k][d] += dt * u[d];
+            }
+            v[k] = u;
+        }
+        (ke, work)
     }
 }
 

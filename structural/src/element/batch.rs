@@ -47,6 +47,10 @@ pub struct BatchState {
     pub e_hg: Lanes,
     /// Critical time step of the batch's live lanes [s] (infinite when none is alive).
     pub dt: f64,
+    /// Energy sums of the real lanes after the last pass ([`BatchState::sum_energies`]):
+    /// internal, plastic and hourglass energy of the live ones, and internal + hourglass energy
+    /// of the eroded ones [J].
+    pub energy: [f64; 4],
 }
 
 impl BatchState {
@@ -69,6 +73,26 @@ impl BatchState {
             e_plastic: [0.0; B],
             e_hg: [0.0; B],
             dt: f64::INFINITY,
+            energy: [0.0; 4],
         }
+    }
+
+    /// Sums the element energies of the real lanes into [`BatchState::energy`]: called right
+    /// after the batch's pass, while its state is in cache, so that the solver's energy report
+    /// adds one value per batch instead of reading every element again.
+    pub fn sum_energies(&mut self, topo: &BatchTopo) {
+        let mut e = [0.0; 4];
+        for i in 0..B {
+            let (real, live) = (topo.real[i], self.alive[i] != 0.0);
+            let (ie, hg) = (self.e_int[i], self.e_hg[i]);
+            if real && live {
+                e[0] += ie;
+                e[1] += self.e_plastic[i];
+                e[2] += hg;
+            } else if real {
+                e[3] += ie + hg;
+            }
+        }
+        self.energy = e;
     }
 }
