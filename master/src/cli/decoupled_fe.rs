@@ -77,7 +77,7 @@ pub fn execute(case: &str, out: Option<PathBuf>, a: &FeArgs) -> Result<(), CliEr
     let coupled = a
         .coupled
         .as_deref()
-        .map(|dir| Coupled::read(dir, c.name))
+        .map(|dir| Coupled::read(dir, c.name, c.angle_deg))
         .transpose()?;
     let out = out.unwrap_or_else(|| PathBuf::from("results").join(format!("{}-decoupled", c.name)));
     let defaults = CrushOptions::new(match a.mesh.unwrap_or(Mesh::Paper) {

@@ -1,7 +1,8 @@
 //! What a decoupled crushing run ([`super::fe_run`]) reports: the time series as CSV, force and
 //! energy against penetration as PNG, `summary.json`, and a table of the decoupled numbers —
-//! closed form and FE — beside those of a coupled run of the same case (its `summary.json`,
-//! written by [`crate::case::report`]).
+//! closed form and FE — beside those of a coupled run of the same case (its `summary.json` and
+//! `timeseries.csv`, written by [`crate::case::report`] and [`crate::case::record`]), with both
+//! force–indentation curves in one PNG.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -27,12 +28,95 @@ pub struct Coupled {
     pub peak_force: f64,
     /// Force ratio F_Y0/F_X0 over the loading phase [-], if it had one.
     pub force_ratio: Option<f64>,
+    /// Energy of eroded elements at the end [J], from the last row of `timeseries.csv` (the
+    /// summary has none); `None` without the time series.
+    pub eroded_energy: Option<f64>,
+    /// (indentation normal to the struck surface since the first contact [m], |F| [N]) along
+    /// the coupled run, from `timeseries.csv`; empty without it.
+    #[serde(skip)]
+    pub force_history: Vec<(f64, f64)>,
+}
+
+/// The coupled time series' columns that [`Coupled::read`] uses.
+struct CoupledSeries {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    fx: Vec<f64>,
+    fy: Vec<f64>,
+    eroded: Vec<f64>,
+}
+
+impl CoupledSeries {
+    /// Reads `x [m]`, `y [m]`, `F_X0 [N]`, `F_Y0 [N]` and `eroded [J]` of a case time series
+    /// ([`crate::case::record::HEADER`]).
+    fn read(path: &Path) -> Result<CoupledSeries, Error> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+        let names = ["x [m]", "y [m]", "F_X0 [N]", "F_Y0 [N]", "eroded [J]"];
+        let mut index = [0; 5];
+        for (i, name) in names.iter().enumerate() {
+            index[i] = header
+                .iter()
+                .position(|h| h == name)
+                .ok_or_else(|| Error::Csv {
+                    path: path.to_path_buf(),
+                    line: 1,
+                    message: format!("no column '{name}' (not a `shipcosim case` time series)"),
+                })?;
+        }
+        let mut columns: [Vec<f64>; 5] = Default::default();
+        for (k, line) in lines.enumerate() {
+            let cells: Vec<&str> = line.split(',').collect();
+            for (c, &i) in columns.iter_mut().zip(&index) {
+                let value =
+                    cells
+                        .get(i)
+                        .and_then(|v| v.parse().ok())
+                        .ok_or_else(|| Error::Csv {
+                            path: path.to_path_buf(),
+                            line: k + 2,
+                            message: format!("column '{}' is not a number", header[i]),
+                        })?;
+                c.push(value);
+            }
+        }
+        let [x, y, fx, fy, eroded] = columns;
+        Ok(CoupledSeries {
+            x,
+            y,
+            fx,
+            fy,
+            eroded,
+        })
+    }
+
+    /// (indentation along ξ since the first contact, |F|) from the first sample with |F| above
+    /// the contact threshold on.
+    fn force_history(&self, xi: [f64; 2]) -> Vec<(f64, f64)> {
+        let force = |k: usize| self.fx[k].hypot(self.fy[k]);
+        let Some(k0) = (0..self.x.len()).find(|&k| force(k) > super::fe_run::CONTACT_THRESHOLD)
+        else {
+            return Vec::new();
+        };
+        (k0..self.x.len())
+            .map(|k| {
+                let d = (self.x[k] - self.x[k0]) * xi[0] + (self.y[k] - self.y[k0]) * xi[1];
+                (d, force(k))
+            })
+            .collect()
+    }
 }
 
 impl Coupled {
-    /// Reads `dir/summary.json` of a coupled run of `case`; an error if it is missing, is not a
-    /// case summary, or is of another case.
-    pub fn read(dir: &Path, case: &str) -> Result<Coupled, Error> {
+    /// Reads `dir/summary.json` of a coupled run of `case`, and `dir/timeseries.csv` if it is
+    /// there; an error if the summary is missing, is not a case summary, or is of another case,
+    /// or if the time series is malformed. `angle_deg` is the case's collision angle α (the
+    /// indentation is along ξ = (sin α, cos α)).
+    pub fn read(dir: &Path, case: &str, angle_deg: f64) -> Result<Coupled, Error> {
         let path = dir.join("summary.json");
         let text = std::fs::read_to_string(&path).map_err(|source| Error::Io {
             path: path.clone(),
@@ -58,7 +142,20 @@ impl Coupled {
                 .as_f64()
                 .ok_or_else(|| bad(format!("`{key}` must be a number")))
         };
+        let series = dir.join("timeseries.csv");
+        let (eroded_energy, force_history) = if series.is_file() {
+            let s = CoupledSeries::read(&series)?;
+            let a = angle_deg.to_radians();
+            (
+                s.eroded.last().copied(),
+                s.force_history([a.sin(), a.cos()]),
+            )
+        } else {
+            (None, Vec::new())
+        };
         Ok(Coupled {
+            eroded_energy,
+            force_history,
             strain_energy: number("strain_energy")?,
             friction_energy: number("friction_energy")?,
             hourglass_energy: number("hourglass_energy")?,
@@ -227,11 +324,20 @@ impl Summary {
             c.map_or_else(dash, |c| mj(c.hourglass_energy)),
         );
         row(
+            "eroded elements [MJ]",
+            mj(self.eroded_energy),
+            dash(),
+            c.and_then(|c| c.eroded_energy).map_or_else(dash, mj),
+        );
+        row(
             "absorbed energy [MJ]",
             mj(self.absorbed_energy),
             mj(self.target.energy),
             c.map_or_else(dash, |c| {
-                mj(c.strain_energy + c.friction_energy + c.hourglass_energy)
+                mj(c.strain_energy
+                    + c.friction_energy
+                    + c.hourglass_energy
+                    + c.eroded_energy.unwrap_or(0.0))
             }),
         );
         row(
@@ -374,8 +480,35 @@ pub fn energy_plot(run: &CrushRun) -> LinePlot {
     }
 }
 
-/// Writes `timeseries.csv`, `force_penetration.png`, `energy_penetration.png` and
-/// `summary.json` into `out` (created if missing).
+/// The force on the ship against the indentation normal to the struck surface since the first
+/// contact, decoupled (penetration along the path × sin α) and coupled.
+pub fn coupled_force_plot(run: &CrushRun, coupled: &Coupled) -> LinePlot {
+    let sin = run.angle_deg.to_radians().sin();
+    let decoupled = run
+        .samples
+        .iter()
+        .filter(|s| run.penetration(s) > 0.0)
+        .map(|s| (run.penetration(s) * sin, s.force() / 1e6))
+        .collect();
+    let coupled = coupled
+        .force_history
+        .iter()
+        .map(|&(d, f)| (d, f / 1e6))
+        .collect();
+    LinePlot {
+        title: format!("{}: collision force, decoupled and coupled", run.case),
+        x_label: "indentation normal to the struck surface since first contact [m]".into(),
+        y_label: "|F| on the ship [MN]".into(),
+        series: vec![
+            Series::line("decoupled (straight path at v0)", decoupled),
+            Series::line("coupled (hydro FMU + FE)", coupled),
+        ],
+        legend: Legend::UpperLeft,
+    }
+}
+
+/// Writes `timeseries.csv`, `force_penetration.png`, `energy_penetration.png`, `summary.json`
+/// and, with a coupled time series, `force_coupled.png` into `out` (created if missing).
 pub fn write(out: &Path, run: &CrushRun, summary: &Summary) -> Result<(), Error> {
     std::fs::create_dir_all(out).map_err(|source| Error::Io {
         path: out.to_path_buf(),
@@ -384,6 +517,13 @@ pub fn write(out: &Path, run: &CrushRun, summary: &Summary) -> Result<(), Error>
     write_csv(run, &out.join("timeseries.csv"))?;
     force_plot(run).write_png(&out.join("force_penetration.png"))?;
     energy_plot(run).write_png(&out.join("energy_penetration.png"))?;
+    if let Some(c) = summary
+        .coupled
+        .as_ref()
+        .filter(|c| !c.force_history.is_empty())
+    {
+        coupled_force_plot(run, c).write_png(&out.join("force_coupled.png"))?;
+    }
     let json = serde_json::to_string_pretty(summary).map_err(|e| Error::Case {
         case: run.case.clone(),
         message: format!("summary.json: {e}"),
@@ -406,12 +546,43 @@ mod tests {
                 "force_ratio": null}"#,
         )
         .unwrap();
-        let c = Coupled::read(dir.path(), "c1-44").unwrap();
+        let c = Coupled::read(dir.path(), "c1-44", 44.0).unwrap();
         assert_eq!((c.strain_energy, c.force_ratio), (6.6e6, None));
-        let e = Coupled::read(dir.path(), "C1-56").unwrap_err().to_string();
+        assert!(c.eroded_energy.is_none() && c.force_history.is_empty());
+        // A time series with the case's header: the ship moves 0.1 m along ξ per row once the
+        // force is on; the indentation counts from the first row with |F| > 1 kN.
+        let a = 44f64.to_radians();
+        let mut csv = format!("{}\n", crate::case::record::HEADER);
+        for k in 0..4 {
+            let d = 0.1 * k as f64;
+            let f = if k == 0 { 0.0 } else { 5e5 * k as f64 };
+            let mut row = vec!["0".to_string(); crate::case::record::HEADER.split(',').count()];
+            row[4] = format!("{}", d * a.sin());
+            row[5] = format!("{}", d * a.cos());
+            row[10] = format!("{}", -f * 0.6);
+            row[11] = format!("{}", -f * 0.8);
+            row[18] = format!("{}", 1e3 * k as f64);
+            row[12] = String::new();
+            csv.push_str(&row.join(","));
+            csv.push('\n');
+        }
+        std::fs::write(dir.path().join("timeseries.csv"), csv).unwrap();
+        let c = Coupled::read(dir.path(), "C1-44", 44.0).unwrap();
+        assert_eq!(c.eroded_energy, Some(3e3));
+        assert_eq!(c.force_history.len(), 3);
+        let (d, f) = c.force_history[2];
+        assert!(
+            (d - 0.2).abs() < 1e-12 && (f - 1.5e6).abs() < 1e-6,
+            "{d} {f}"
+        );
+        let e = Coupled::read(dir.path(), "C1-56", 56.0)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("'C1-44'") && e.contains("C1-56"), "{e}");
         std::fs::write(dir.path().join("summary.json"), r#"{"case": "C1-44"}"#).unwrap();
-        let e = Coupled::read(dir.path(), "C1-44").unwrap_err().to_string();
+        let e = Coupled::read(dir.path(), "C1-44", 44.0)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("`strain_energy` must be a number"), "{e}");
     }
 }
