@@ -420,7 +420,7 @@ pub fn write_csv(run: &CrushRun, path: &Path) -> Result<(), Error> {
     f.flush().map_err(out)
 }
 
-/// Force on the struck plate (normal, tangential) and on the ship's rigid part (magnitude)
+/// Force on the struck object (normal, tangential) and on the ship's rigid part (magnitude)
 /// against the penetration along the path.
 pub fn force_plot(run: &CrushRun) -> LinePlot {
     let contact: Vec<_> = run
@@ -443,8 +443,8 @@ pub fn force_plot(run: &CrushRun) -> LinePlot {
         x_label: "penetration along the path [m]".into(),
         y_label: "force [MN]".into(),
         series: vec![
-            Series::line("on the plate, normal", pts(&|s| s.f_normal)),
-            Series::line("on the plate, tangential", pts(&|s| s.f_tangential)),
+            Series::line("on the struck object, normal", pts(&|s| s.f_normal)),
+            Series::line("on the struck object, tangential", pts(&|s| s.f_tangential)),
             Series::line("on the ship's rigid part, |F|", pts(&|s| s.force())),
         ],
         legend: Legend::UpperLeft,

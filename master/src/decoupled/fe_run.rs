@@ -117,9 +117,9 @@ pub struct CrushSample {
     /// = ship axes: the heading does not change).
     pub fx: f64,
     pub fy: f64,
-    /// Force of the bow on the struck rigid plate, averaged over the step, normal to it (positive
-    /// pressing into it, along ξ = (sin α, cos α)) and tangential (along η = (cos α, −sin α)) [N];
-    /// 0 when the case has no rigid plate.
+    /// Force of the bow on the struck object (rigid plate or column), averaged over the step,
+    /// normal to its surface (positive pressing into it, along ξ = (sin α, cos α)) and tangential
+    /// (along η = (cos α, −sin α)) [N], from the contact's own impulses.
     pub f_normal: f64,
     pub f_tangential: f64,
     /// Solver energies [J]: internal, hourglass, eroded, friction; contact = penalty springs +
@@ -271,8 +271,10 @@ pub fn run(
             self_contact: options.self_contact,
         },
     )?;
+    // The striking ship (rigid part and bow) moves at v0 from the start; the struck object is
+    // at rest.
     built.model.initial_velocities.push(InitialVelocity {
-        target: VelocityTarget::AllNodes,
+        target: VelocityTarget::PartSet(built.ship_part_set),
         v: [options.speed, 0.0, 0.0],
         omega: [0.0; 3],
         centre: [0.0; 3],
@@ -314,11 +316,32 @@ pub fn run(
     let heading = Vector3::x();
     let xi3 = case.penetration_direction();
     let (xi, eta) = ([xi3[0], xi3[1]], [xi3[1], -xi3[0]]);
-    let first_wall = cosim.solver().contacts().interfaces.len();
-    let wall_impulse = |c: &CoSim| {
-        c.solver().contacts().impulses()[first_wall..]
-            .iter()
-            .fold([0.0; 2], |s, i| [s[0] + i[0], s[1] + i[1]])
+    // The impulses on the struck object: every rigid wall's (the force of the nodes on the
+    // wall) and every two-surface interface's (the force on its master side, the struck parts
+    // in case::setup); self-contact forces are internal to one body.
+    let struck = {
+        let contacts = cosim.solver().contacts();
+        let self_contact = |id: u64| {
+            built.model.contacts.iter().any(|c| {
+                c.id == id
+                    && matches!(
+                        c.kind,
+                        structural::contact::interface::ContactKind::SingleSurface { .. }
+                    )
+            })
+        };
+        let n = contacts.interfaces.len();
+        let mut on_struck: Vec<usize> = (0..n)
+            .filter(|&i| !self_contact(contacts.interfaces[i].id))
+            .collect();
+        on_struck.extend(n..n + contacts.walls.len());
+        on_struck
+    };
+    let struck_impulse = |c: &CoSim| {
+        let impulses = c.solver().contacts().impulses();
+        struck.iter().fold([0.0; 2], |s, &i| {
+            [s[0] + impulses[i][0], s[1] + impulses[i][1]]
+        })
     };
     let get = |c: &CoSim, name: &str| c.get_real(vr(name)).map_err(in_case);
     let deformable_kinetic = |c: &CoSim| -> Result<f64, Error> {
@@ -326,7 +349,7 @@ pub fn run(
     };
     let kinetic0 = deformable_kinetic(&cosim)?;
     let mut samples = vec![CrushSample::default()];
-    let mut impulse = wall_impulse(&cosim);
+    let mut impulse = struck_impulse(&cosim);
     let h = options.step;
     let steps = (options.max_time / h).ceil() as u64;
     let mut reached = false;
@@ -334,8 +357,8 @@ pub fn run(
         let t = k as f64 * h;
         cosim.do_step(t, h).map_err(in_case)?;
         let (fx, fy) = (get(&cosim, "Fx")?, get(&cosim, "Fy")?);
-        let now = wall_impulse(&cosim);
-        let f_wall = [
+        let now = struck_impulse(&cosim);
+        let f_struck = [
             (now[0] - impulse[0]) * force_si / h,
             (now[1] - impulse[1]) * force_si / h,
         ];
@@ -353,8 +376,8 @@ pub fn run(
             displacement: (centre(&cosim) - c0).dot(&heading),
             fx,
             fy,
-            f_normal: f_wall[0] * xi[0] + f_wall[1] * xi[1],
-            f_tangential: f_wall[0] * eta[0] + f_wall[1] * eta[1],
+            f_normal: f_struck[0] * xi[0] + f_struck[1] * xi[1],
+            f_tangential: f_struck[0] * eta[0] + f_struck[1] * eta[1],
             internal,
             hourglass,
             eroded,
