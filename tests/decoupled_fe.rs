@@ -22,6 +22,19 @@ fn crushing_stops_at_the_target_energy_and_the_prescribed_work_closes() {
             "force_ratio": 0.3}"#,
     )
     .unwrap();
+    // And its time series: three rows with the header `shipcosim case` writes, in contact from
+    // the second on, so that the force-indentation curves are drawn together.
+    let header = master::case::record::HEADER;
+    let width = header.split(',').count();
+    let mut series = format!("{header}\n");
+    for k in 0..3 {
+        let mut row = vec!["0".to_string(); width];
+        row[4] = format!("{}", 0.05 * k as f64);
+        row[10] = format!("{}", -1e6 * k as f64);
+        series.push_str(&row.join(","));
+        series.push('\n');
+    }
+    std::fs::write(coupled.join("timeseries.csv"), series).unwrap();
     let o = cli::run(
         &[
             "decoupled",
@@ -46,6 +59,7 @@ fn crushing_stops_at_the_target_energy_and_the_prescribed_work_closes() {
         "timeseries.csv",
         "force_penetration.png",
         "energy_penetration.png",
+        "force_coupled.png",
         "summary.json",
     ] {
         assert!(out.join(f).is_file(), "{f} missing");
