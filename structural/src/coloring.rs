@@ -205,3 +205,89 @@ impl Scatter<'_> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::element::B;
+    use crate::mesh::Mesh;
+
+    /// Batches of a 160 × 40 plate in mesh order (100 batches, so chunks of 6).
+    fn plate_batches() -> (Vec<BatchTopo>, usize) {
+        let (mesh, _) = Mesh::plate(1.0, 0.25, 160, 40, 0);
+        let topos = mesh
+            .shells
+            .chunks(B)
+            .map(|c| {
+                let mut t = BatchTopo {
+                    part: 0,
+                    nodes: [[0; B]; 4],
+                    shell: [0; B],
+                    real: [true; B],
+                    triangle: [0.0; B],
+                    dt_factor: [1.0; B],
+                };
+                for i in 0..B {
+                    for k in 0..4 {
+                        t.nodes[k][i] = c[i].nodes[k] as u32;
+                    }
+                }
+                t
+            })
+            .collect();
+        (topos, mesh.n_nodes())
+    }
+
+    /// Chunks of one colour share no node, every batch runs once, a chunk's batches stay
+    /// consecutive in mesh order, and a strip-like mesh needs two colours only.
+    #[test]
+    fn chunks_of_one_colour_share_no_node() {
+        let (mut topos, nn) = plate_batches();
+        let mut states: Vec<usize> = (0..topos.len()).collect();
+        let c = Coloring::build(&mut topos, &mut states, nn);
+        assert!(c.is_disjoint(&topos, nn));
+        assert_eq!(c.groups.len(), 2, "alternate chunks along the strip");
+        assert!(c.chunks.iter().all(|r| r.len() == 6 || r.len() == 4));
+        for r in &c.chunks {
+            for b in r.start + 1..r.end {
+                assert_eq!(states[b], states[b - 1] + 1, "a chunk keeps mesh order");
+            }
+        }
+        let mut seen = states.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..topos.len()).collect::<Vec<_>>());
+    }
+
+    /// The same kernel scattered on 1 and 2 threads gives bitwise identical nodal sums.
+    #[test]
+    fn scatter_does_not_depend_on_threads() {
+        let run = |threads: usize| {
+            let (mut topos, nn) = plate_batches();
+            let mut states: Vec<usize> = (0..topos.len()).collect();
+            let c = Coloring::build(&mut topos, &mut states, nn);
+            let mut f = vec![[0.0; 6]; nn];
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                c.for_each_batch(
+                    &topos,
+                    &mut states,
+                    &mut f,
+                    || (),
+                    |_, st, _, out| {
+                        for i in 0..B {
+                            for k in 0..4 {
+                                let x = 1.0 / (1.0 + (*st * B + i) as f64 + 0.1 * k as f64);
+                                out.add(k, i, &[x, -x, x * x, 1.0, 0.5, x.sqrt()]);
+                            }
+                        }
+                    },
+                );
+            });
+            f
+        };
+        assert_eq!(run(1), run(2));
+    }
+}
