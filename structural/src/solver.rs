@@ -26,7 +26,7 @@ use crate::coloring::Coloring;
 use crate::contact::interface::Contacts;
 use crate::element::B;
 use crate::element::batch::{BatchState, BatchTopo};
-use crate::element::dispatch::{self, BatchDriver};
+use crate::element::dispatch::{self, BatchArgs, BatchDriver};
 use crate::element::params::PartParams;
 use crate::element::shell_blt::Scratch;
 use crate::energy::Energies;
@@ -459,7 +459,16 @@ impl Solver {
                 let p = params[topo.part]
                     .as_ref()
                     .expect("batches hold deformable parts only");
-                driver(topo, p, st, x, v, dt, scratch, out);
+                driver(BatchArgs {
+                    topo,
+                    params: p,
+                    state: st,
+                    x,
+                    v,
+                    dt,
+                    scratch,
+                    out,
+                });
                 st.sum_energies(topo);
             });
         });

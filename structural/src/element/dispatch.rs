@@ -10,96 +10,63 @@ use super::params::PartParams;
 use super::shell_blt::{self, Scratch};
 use crate::coloring::Scatter;
 
-/// Signature of a batch driver (see [`shell_blt::batch_forces`]).
-pub type BatchDriver = fn(
-    &BatchTopo,
-    &PartParams,
-    &mut BatchState,
-    &[[f64; 3]],
-    &[[f64; 6]],
-    f64,
-    &mut Scratch,
-    &mut Scatter<'_>,
-);
+/// The arguments of one batch pass (see [`shell_blt::batch_forces`]).
+pub struct BatchArgs<'a, 's> {
+    /// The batch's fixed data.
+    pub topo: &'a BatchTopo,
+    /// Its part's constants.
+    pub params: &'a PartParams,
+    /// Its state, advanced over `dt`.
+    pub state: &'a mut BatchState,
+    /// Nodal coordinates x^{n+1} [m].
+    pub x: &'a [[f64; 3]],
+    /// Nodal velocities v^{n+½} (translational [m/s], angular [rad/s]).
+    pub v: &'a [[f64; 6]],
+    /// Time step [s].
+    pub dt: f64,
+    /// The worker's scratch.
+    pub scratch: &'a mut Scratch,
+    /// Where the batch's nodal forces go.
+    pub out: &'a mut Scatter<'s>,
+}
 
-#[allow(clippy::too_many_arguments)]
-fn baseline(
-    topo: &BatchTopo,
-    p: &PartParams,
-    st: &mut BatchState,
-    x: &[[f64; 3]],
-    v: &[[f64; 6]],
-    dt: f64,
-    s: &mut Scratch,
-    out: &mut Scatter<'_>,
-) {
-    shell_blt::batch_forces(topo, p, st, x, v, dt, s, out);
+/// Signature of a batch driver.
+pub type BatchDriver = fn(BatchArgs<'_, '_>);
+
+/// The batch pass itself, inlined into each driver so that it is compiled for its target.
+#[inline(always)]
+fn pass(a: BatchArgs<'_, '_>) {
+    shell_blt::batch_forces(a.topo, a.params, a.state, a.x, a.v, a.dt, a.scratch, a.out);
+}
+
+fn baseline(a: BatchArgs<'_, '_>) {
+    pass(a);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,fma")]
-#[allow(clippy::too_many_arguments)]
-fn avx512_body(
-    topo: &BatchTopo,
-    p: &PartParams,
-    st: &mut BatchState,
-    x: &[[f64; 3]],
-    v: &[[f64; 6]],
-    dt: f64,
-    s: &mut Scratch,
-    out: &mut Scatter<'_>,
-) {
-    shell_blt::batch_forces(topo, p, st, x, v, dt, s, out);
+fn avx512_body(a: BatchArgs<'_, '_>) {
+    pass(a);
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-fn avx2_body(
-    topo: &BatchTopo,
-    p: &PartParams,
-    st: &mut BatchState,
-    x: &[[f64; 3]],
-    v: &[[f64; 6]],
-    dt: f64,
-    s: &mut Scratch,
-    out: &mut Scatter<'_>,
-) {
-    shell_blt::batch_forces(topo, p, st, x, v, dt, s, out);
+fn avx2_body(a: BatchArgs<'_, '_>) {
+    pass(a);
 }
 
 #[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-fn avx2(
-    topo: &BatchTopo,
-    p: &PartParams,
-    st: &mut BatchState,
-    x: &[[f64; 3]],
-    v: &[[f64; 6]],
-    dt: f64,
-    s: &mut Scratch,
-    out: &mut Scatter<'_>,
-) {
+fn avx2(a: BatchArgs<'_, '_>) {
     // SAFETY: `select` hands out this driver only after is_x86_feature_detected! confirmed
     // avx2 and fma on this CPU.
-    unsafe { avx2_body(topo, p, st, x, v, dt, s, out) }
+    unsafe { avx2_body(a) }
 }
 
 #[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-fn avx512(
-    topo: &BatchTopo,
-    p: &PartParams,
-    st: &mut BatchState,
-    x: &[[f64; 3]],
-    v: &[[f64; 6]],
-    dt: f64,
-    s: &mut Scratch,
-    out: &mut Scatter<'_>,
-) {
+fn avx512(a: BatchArgs<'_, '_>) {
     // SAFETY: `select` hands out this driver only after is_x86_feature_detected! confirmed
     // avx512f, avx512dq, avx512vl and fma on this CPU.
-    unsafe { avx512_body(topo, p, st, x, v, dt, s, out) }
+    unsafe { avx512_body(a) }
 }
 
 /// The batch driver to use and its name: with `simd`, the AVX-512 copy, else the AVX2 + FMA copy
