@@ -528,11 +528,15 @@ impl Solver {
         let curves = &self.model.curves;
         // net force f_ext − f_int, in place
         let mut fnet = std::mem::take(&mut self.f);
-        for n in fnet.iter_mut() {
-            for k in 0..6 {
-                n[k] = -n[k];
-            }
-        }
+        self.pool.install(|| {
+            fnet.par_chunks_mut(NODE_CHUNK).for_each(|c| {
+                for n in c {
+                    for k in 0..6 {
+                        n[k] = -n[k];
+                    }
+                }
+            })
+        });
         for l in &self.loads {
             fnet[l.node][l.dof] += l.scale * curves[l.curve].eval(t);
         }
