@@ -27,10 +27,10 @@ fn coarse(fmu: &Path, out: &Path, stop: f64) -> CaseOptions {
 /// (paper eq. 13; the coupled ratio "oscillates around" it, §4.2.1) within 0.05 over the loading
 /// phase; sliding (paper §4.2.1); the energy balance of DESIGN.md — ship kinetic energy lost =
 /// structure + contacts + hydrodynamic dissipation — within 1 % of the initial kinetic energy;
-/// the paper's coupled friction energy 4.78 MJ (Table 3) within 25 %, and the total energy
-/// dissipated in the structure and contacts within 15 % of the paper's strain + friction,
-/// 10.56 + 4.78 MJ. (The coarse bow's strain energy alone is about a third below the paper's
-/// 10.56 MJ; its hourglass energy is high: the closing note of issue 7 records both.)
+/// the paper's coupled strain and friction energies 10.56 and 4.78 MJ (Table 3) each within
+/// 25 % (issue 7; the strain energy counts the eroded shells' energy, which crushing dissipated
+/// just the same), and their total within 15 %; hourglass energy below 10 % of the strain
+/// energy (the paper's < 2 % is for its 120 mm mesh; this bow has 300 mm shells).
 #[test]
 fn c1_56_coarse_slides_at_the_decoupled_force_ratio_and_closes_its_energy() {
     let out = tempfile::tempdir().unwrap();
@@ -51,6 +51,13 @@ fn c1_56_coarse_slides_at_the_decoupled_force_ratio_and_closes_its_energy() {
     let lambda = s.force_ratio.unwrap();
     assert!((lambda - 0.3115).abs() < 0.05, "force ratio {lambda}");
     assert!(s.energy_residual < 0.01, "residual {}", s.energy_residual);
+    let strain = s.strain_energy / 10.56e6 - 1.0;
+    assert!(
+        strain.abs() < 0.25,
+        "strain energy {:.3} MJ",
+        s.strain_energy / 1e6
+    );
+    assert!(s.hourglass_ratio < 0.10, "hourglass {}", s.hourglass_ratio);
     let friction = s.friction_energy / 4.78e6 - 1.0;
     assert!(
         friction.abs() < 0.25,
@@ -58,6 +65,8 @@ fn c1_56_coarse_slides_at_the_decoupled_force_ratio_and_closes_its_energy() {
         s.friction_energy / 1e6
     );
     let absorbed = s.strain_energy + s.friction_energy + s.hourglass_energy + s.contact_energy;
+    // the run's wall time splits into the FE solver, VTK output and the rest
+    assert!(s.fe_wall_time > 0.0 && s.fe_wall_time + s.output_wall_time <= s.wall_time);
     assert!(
         (absorbed / 15.34e6 - 1.0).abs() < 0.15,
         "absorbed {:.3} MJ",

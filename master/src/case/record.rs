@@ -163,6 +163,10 @@ pub struct CaseObserver {
     part_energies: Vec<[f64; 2]>,
     /// Stop time of the run [s]: the last frame is written there at the latest.
     stop_time: f64,
+    /// Wall time inside the FE solver so far (structural::CoSim::solver_seconds) [s].
+    fe_seconds: f64,
+    /// Wall time spent writing VTK frames so far [s].
+    output_seconds: f64,
 }
 
 impl CaseObserver {
@@ -221,7 +225,19 @@ impl CaseObserver {
             outlines: Vec::new(),
             part_energies: Vec::new(),
             stop_time,
+            fe_seconds: 0.0,
+            output_seconds: 0.0,
         })
+    }
+
+    /// Wall time the FE solver has taken so far [s].
+    pub fn fe_seconds(&self) -> f64 {
+        self.fe_seconds
+    }
+
+    /// Wall time spent writing VTK frames so far [s].
+    pub fn output_seconds(&self) -> f64 {
+        self.output_seconds
     }
 
     /// Every recorded sample, one per macro step from t = 0.
@@ -349,12 +365,14 @@ impl CaseObserver {
                 .collect();
             self.outlines.push((t, xy));
         }
+        self.fe_seconds = cosim.solver_seconds();
         if last {
             self.part_energies = cosim.solver().part_energies();
         }
         if let Some((series, interval, next)) = &mut self.vtk
             && (t >= *next - 1e-9 || last)
         {
+            let start = std::time::Instant::now();
             series
                 .write_frame(cosim.solver())
                 .map_err(|e| Error::Case {
@@ -362,6 +380,7 @@ impl CaseObserver {
                     message: e.to_string(),
                 })?;
             *next = t + *interval;
+            self.output_seconds += start.elapsed().as_secs_f64();
         }
         Ok(())
     }

@@ -42,6 +42,12 @@ pub struct Summary {
     /// Simulated end time [s] and wall-clock time of the run [s].
     pub end_time: f64,
     pub wall_time: f64,
+    /// Wall time inside the FE solver [s] and writing VTK frames [s].
+    pub fe_wall_time: f64,
+    pub output_wall_time: f64,
+    /// Share of the wall time outside the FE solver and the VTK output: the master, the hydro
+    /// FMU and the data exchange [-] (target < 1 %).
+    pub coupling_overhead: f64,
     /// Contact start and end [s] (force above 1 kN); end is `None` if still in contact.
     pub contact_start: Option<f64>,
     pub contact_end: Option<f64>,
@@ -62,7 +68,11 @@ pub struct Summary {
     /// Energies at the end [J].
     pub ship_kinetic_initial: f64,
     pub ship_kinetic_final: f64,
+    /// Strain energy the structure absorbed [J]: the live shells' internal energy plus the
+    /// energy the eroded shells had at deletion (`eroded_energy`: their internal and
+    /// hourglass work), which crushing dissipated just the same.
     pub strain_energy: f64,
+    pub eroded_energy: f64,
     /// Strain (internal) energy of the live shells of the bow and of a deformable struck
     /// object at the end [J]; `None` for the rigid plate. Eroded shells' energy is in neither.
     pub strain_energy_bow: f64,
@@ -214,6 +224,11 @@ impl Summary {
             macro_step: options.step,
             end_time: last.t,
             wall_time,
+            fe_wall_time: observer.fe_seconds(),
+            output_wall_time: observer.output_seconds(),
+            coupling_overhead: (1.0
+                - (observer.fe_seconds() + observer.output_seconds()) / wall_time)
+                .max(0.0),
             contact_start: start.map(|k| s[k].t),
             contact_end: end.map(|k| s[k].t),
             loading_end: start.map(|_| s[k_load].t),
@@ -226,7 +241,8 @@ impl Summary {
             sliding,
             ship_kinetic_initial: k0,
             ship_kinetic_final: last.ship_kinetic,
-            strain_energy: last.strain,
+            strain_energy: last.strain + last.eroded,
+            eroded_energy: last.eroded,
             strain_energy_bow: part_strain(&model.bow_parts),
             strain_energy_struck,
             friction_energy: last.friction,
@@ -234,8 +250,8 @@ impl Summary {
             contact_energy: last.contact,
             hydro_dissipation: last.hydro_dissipation,
             energy_residual,
-            hourglass_ratio: if last.strain > 0.0 {
-                last.hourglass / last.strain
+            hourglass_ratio: if last.strain + last.eroded > 0.0 {
+                last.hourglass / (last.strain + last.eroded)
             } else {
                 0.0
             },
@@ -295,6 +311,12 @@ impl Summary {
             mj(self.strain_energy),
             opt(self.paper.strain_energy, &mj),
             mj(self.decoupled.strain_energy),
+        );
+        row(
+            "  of it eroded shells [MJ]",
+            mj(self.eroded_energy),
+            "—".into(),
+            "—".into(),
         );
         row(
             "friction energy [MJ]",
@@ -375,6 +397,17 @@ impl Summary {
             "hourglass / strain [%]",
             format!("{:.2}", 100.0 * self.hourglass_ratio),
             "< 2".into(),
+            "—".into(),
+        );
+        row(
+            "wall: FE / VTK / rest [%]",
+            format!(
+                "{:.1}/{:.1}/{:.2}",
+                100.0 * self.fe_wall_time / self.wall_time,
+                100.0 * self.output_wall_time / self.wall_time,
+                100.0 * self.coupling_overhead
+            ),
+            "—".into(),
             "—".into(),
         );
         if self.strain_energy_struck.is_some() {

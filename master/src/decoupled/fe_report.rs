@@ -28,8 +28,9 @@ pub struct Coupled {
     pub peak_force: f64,
     /// Force ratio F_Y0/F_X0 over the loading phase [-], if it had one.
     pub force_ratio: Option<f64>,
-    /// Energy of eroded elements at the end [J], from the last row of `timeseries.csv` (the
-    /// summary has none); `None` without the time series.
+    /// Energy of eroded elements at the end [J]: the summary's `eroded_energy` (its
+    /// `strain_energy` includes it, and `strain_energy` here does not), else the last row of
+    /// `timeseries.csv`; `None` without either.
     pub eroded_energy: Option<f64>,
     /// (indentation normal to the struck surface since the first contact [m], |F| [N]) along
     /// the coupled run, from `timeseries.csv`; empty without it.
@@ -153,10 +154,14 @@ impl Coupled {
         } else {
             (None, Vec::new())
         };
+        let (strain_energy, eroded_energy) = match v["eroded_energy"].as_f64() {
+            Some(eroded) => (number("strain_energy")? - eroded, Some(eroded)),
+            None => (number("strain_energy")?, eroded_energy),
+        };
         Ok(Coupled {
             eroded_energy,
             force_history,
-            strain_energy: number("strain_energy")?,
+            strain_energy,
             friction_energy: number("friction_energy")?,
             hourglass_energy: number("hourglass_energy")?,
             max_penetration: number("max_penetration")?,
@@ -549,6 +554,18 @@ mod tests {
         let c = Coupled::read(dir.path(), "c1-44", 44.0).unwrap();
         assert_eq!((c.strain_energy, c.force_ratio), (6.6e6, None));
         assert!(c.eroded_energy.is_none() && c.force_history.is_empty());
+        // a summary with `eroded_energy` counts it in `strain_energy`: split off here
+        let with_eroded = dir.path().join("eroded");
+        std::fs::create_dir(&with_eroded).unwrap();
+        std::fs::write(
+            with_eroded.join("summary.json"),
+            r#"{"case": "C1-44", "strain_energy": 6.6e6, "eroded_energy": 0.6e6,
+                "friction_energy": 5.1e6, "hourglass_energy": 1e5, "max_penetration": 1.5,
+                "peak_force": 1e7, "force_ratio": null}"#,
+        )
+        .unwrap();
+        let e = Coupled::read(&with_eroded, "C1-44", 44.0).unwrap();
+        assert_eq!((e.strain_energy, e.eroded_energy), (6.0e6, Some(0.6e6)));
         // A time series with the case's header: the ship moves 0.1 m along ξ per row once the
         // force is on; the indentation counts from the first row with |F| > 1 kN.
         let a = 44f64.to_radians();
