@@ -318,26 +318,26 @@ impl Summary {
             "—".into(),
             "—".into(),
         );
+        if let Some(struck) = self.strain_energy_struck {
+            row(
+                "  of it live bow [MJ]",
+                mj(self.strain_energy_bow),
+                "—".into(),
+                "n/a (1)".into(),
+            );
+            row(
+                "  of it live column [MJ]",
+                mj(struck),
+                "—".into(),
+                "n/a (1)".into(),
+            );
+        }
         row(
             "friction energy [MJ]",
             mj(self.friction_energy),
             opt(self.paper.friction_energy, &mj),
             mj(self.decoupled.friction_energy),
         );
-        if let Some(struck) = self.strain_energy_struck {
-            row(
-                "  of it bow [MJ]",
-                mj(self.strain_energy_bow),
-                "—".into(),
-                "n/a (1)".into(),
-            );
-            row(
-                "  of it column [MJ]",
-                mj(struck),
-                "—".into(),
-                "n/a (1)".into(),
-            );
-        }
         let ratio = |v: f64| format!("{v:.3}");
         row(
             "force ratio F_Y0/F_X0 [-]",
