@@ -14,10 +14,10 @@ use structural::generate::MeshSize;
 
 /// Simulated time [s]: the first part of the loading phase, in which the paper's contact area
 /// is "approximately symmetric to the initial contact point" (§4.3) and the force ratio near
-/// its first-2-s mean. (Later, from about 0.9 s on the coarse meshes, the FE model gains
-/// energy the ship did not lose, as the bow crushes deep into the sponson: its own energy
-/// ratio is 1.05 by 1.1 s without self-contact, 1.07 with it, 1.02 without friction; so the
-/// whole run does not yet close to 1 %.)
+/// its first-2-s mean. (Later, from about 1 s on the coarse meshes, the FE model gains energy
+/// the ship did not lose as the bow crushes deep into the sponson — its own energy ratio is
+/// 1.008 at 1.1 s without self-contact, with the interface's penalty scale 0.1 of
+/// `setup::COLUMN_PENALTY_SCALE` — so the whole run does not yet close to 1 %.)
 const WINDOW: f64 = 0.4;
 
 /// The merged model: bow and column side by side with no initial overlap, one bow–column

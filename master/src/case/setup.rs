@@ -31,6 +31,15 @@ pub const MU: f64 = 0.3;
 /// thicknesses, which the penalty contact keeps between shells).
 pub const CLEARANCE: f64 = 0.02;
 
+/// Penalty scale factor SFS = SFM of the bow–column interface. The SOFT = 0 stiffness
+/// k₀ = SLSFAC · K A / d (structural::contact::penalty) does not depend on the plate thickness:
+/// on a coarse 7–10 mm bow node of 5–7 kg at the element-limited step it adds k₀ Δt²/m ≈ 0.8 to
+/// the central-difference budget of 4 that the elements already fill to (0.9 · 2)² = 3.24, and
+/// the run gains energy once many nodes are in contact (coarse C2-56 without self-contact:
+/// the FE energy ratio 1.053 at 1.1 s with 1.0, 1.008 with 0.1). With 0.1 the penetration at
+/// the coarse mesh's ~0.1 MN nodal forces is still under 1 mm.
+pub const COLUMN_PENALTY_SCALE: f64 = 0.1;
+
 /// Options of the structural model of a case.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelOptions {
@@ -127,6 +136,8 @@ pub fn build(case: &PaperCase, options: ModelOptions) -> Result<CaseModel, Error
                 },
             );
             c.friction = Friction::coulomb(MU);
+            c.sfs = COLUMN_PENALTY_SCALE;
+            c.sfm = COLUMN_PENALTY_SCALE;
             model.contacts.push(c);
         }
     }
