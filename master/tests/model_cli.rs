@@ -87,7 +87,7 @@ fn the_plate_deck_holds_the_bow_and_the_rigid_wall() {
         "{text}"
     );
     let deck = std::fs::read_to_string(&k).unwrap();
-    assert!(deck.contains("*RIGIDWALL_PLANAR_FINITE\n"));
+    assert!(deck.contains("*RIGIDWALL_PLANAR_FINITE_ID\n"));
     // The reader keeps the bow and reads the wall: its corner, normal, extent and friction,
     // acting on node set 3, the deformable bow.
     let back = read(&k);
@@ -102,7 +102,14 @@ fn the_plate_deck_holds_the_bow_and_the_rigid_wall() {
         |a: [f64; 3], b: [f64; 3], tol: f64| a.iter().zip(&b).all(|(x, y)| (x - y).abs() < tol);
     assert!(close(wall.origin, corner, 1e-9) && close(wall.normal, plate.normal, 1e-12));
     match wall.extent {
-        WallExtent::Finite { len_l, len_m, .. } => assert_eq!((len_l, len_m), (60.0, 30.0)),
+        WallExtent::Finite { l, len_l, len_m } => {
+            assert!(
+                close(l, plate.edge, 1e-12),
+                "edge {l:?} vs {:?}",
+                plate.edge
+            );
+            assert_eq!((len_l, len_m), (60.0, 30.0))
+        }
         WallExtent::Infinite => panic!("the plate is finite"),
     }
     assert_eq!(wall.friction, Friction::coulomb(0.3));
@@ -119,4 +126,51 @@ fn the_plate_deck_holds_the_bow_and_the_rigid_wall() {
         .output()
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
+}
+
+/// `model case` writes the coupled case's whole structural model: read back, it has the same
+/// mesh, contacts (friction 0.3) and rigid wall as the model `shipcosim case` runs.
+#[test]
+fn the_case_deck_holds_the_cases_structural_model() {
+    use master::case::setup::{self, ModelOptions};
+    use master::case::spec::PaperCase;
+    let dir = tempfile::tempdir().unwrap();
+    let k = dir.path().join("c1-56.k");
+    let text = shipcosim(&[
+        "model",
+        "case",
+        "C1-56",
+        "--mesh",
+        "coarse",
+        "--out",
+        k.to_str().unwrap(),
+    ]);
+    assert!(
+        text.contains("C1-56: 1 contact interfaces, 1 rigid walls"),
+        "{text}"
+    );
+    let built = setup::build(
+        PaperCase::find("C1-56").unwrap(),
+        ModelOptions {
+            mesh: MeshSize::Coarse,
+            self_contact: true,
+        },
+    )
+    .unwrap();
+    let back = read(&k).model;
+    assert_eq!(back.mesh.shells, built.model.mesh.shells);
+    assert_eq!(back.contacts, built.model.contacts);
+    assert_eq!(back.contacts[0].friction, Friction::coulomb(0.3));
+    let (got, want) = (&back.rigid_walls[0], &built.model.rigid_walls[0]);
+    let close =
+        |a: [f64; 3], b: [f64; 3], tol: f64| a.iter().zip(&b).all(|(x, y)| (x - y).abs() < tol);
+    assert!(close(got.origin, want.origin, 1e-9) && close(got.normal, want.normal, 1e-12));
+    match (got.extent, want.extent) {
+        (WallExtent::Finite { l, .. }, WallExtent::Finite { l: l0, .. }) => {
+            assert!(close(l, l0, 1e-12))
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(got.nodes, want.nodes);
+    assert_eq!(back.initial_velocities, built.model.initial_velocities);
 }

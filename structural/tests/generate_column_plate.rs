@@ -5,7 +5,6 @@ use structural::generate::column::{self, ColumnParams, FIXED_SET, part};
 use structural::generate::plate::{PlateParams, RigidPlate};
 use structural::generate::quality::{element_quality, non_conforming_nodes};
 use structural::generate::{MeshSize, part_areas};
-use structural::input::card::parse_real;
 use structural::model::{Dofs, MaterialLaw, NodeTarget};
 
 fn local(c: &ColumnParams, q: [f64; 3]) -> [f64; 3] {
@@ -235,25 +234,4 @@ fn the_plate_stands_at_the_collision_angle_just_ahead_of_the_bow() {
         "{:?}",
         head_on.contact_point
     );
-}
-
-#[test]
-fn the_plate_keyword_reads_back_as_the_same_plane() {
-    let b = bow::generate(&BowParams::default(), MeshSize::Coarse).unwrap();
-    let plate = RigidPlate::place(&PlateParams::at_angle(56.0), &b.model.mesh.x).unwrap();
-    let text = plate.keyword(7, false);
-    let cards: Vec<&str> = text.lines().filter(|l| !l.starts_with('$')).collect();
-    assert_eq!(cards[0], "*RIGIDWALL_PLANAR_FINITE");
-    assert_eq!(cards[1].split_whitespace().next(), Some("7"));
-    let field = |card: &str, k: usize| parse_real(card[10 * k..10 * (k + 1)].trim()).unwrap();
-    let tail: Vec<f64> = (0..3).map(|k| field(cards[2], k)).collect();
-    let head: Vec<f64> = (3..6).map(|k| field(cards[2], k)).collect();
-    let corner = plate.corner();
-    for k in 0..3 {
-        // 10-character fields keep ≥ 6 significant digits here: 1e-4 m.
-        assert!((tail[k] - corner[k]).abs() < 1e-4);
-        assert!((head[k] - tail[k] - plate.normal[k]).abs() < 1e-4);
-    }
-    assert_eq!(field(cards[2], 6), 0.3);
-    assert_eq!((field(cards[3], 3), field(cards[3], 4)), (60.0, 30.0));
 }

@@ -9,6 +9,10 @@
 //!   frame is the earth frame) meets its sponson at that collision angle, 0.05 m away.
 //! - `model plate --angle DEG`: the bow and the rigid plate at that collision angle, as
 //!   `*RIGIDWALL_PLANAR_FINITE` acting on the bow's deformable nodes (node set 3).
+//! - `model case C1-56 [--mesh paper|coarse]`: the whole structural model of a paper case as
+//!   `shipcosim case` builds it — bow, struck object, every contact with friction 0.3 and the
+//!   ship's initial velocity — to run in another code; the hydrodynamic load, which the hydro
+//!   FMU supplies in a coupled run, is not in the deck (the ship's rigid part moves free).
 //!
 //! Each prints the model's parts with thickness, area and steel mass. Decks are in the long
 //! format unless `--standard`.
@@ -21,9 +25,10 @@ use structural::Model;
 use structural::generate::plate::{PlateParams, RigidPlate};
 use structural::generate::{MeshSize, bow, column, part_areas, part_masses};
 use structural::input::{WriteOptions, write_deck};
-use structural::model::NodeSet;
 
 use super::CliError;
+use master::case::setup::{self, ModelOptions};
+use master::case::spec::PaperCase;
 
 /// Element size of a generated model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -86,6 +91,14 @@ pub enum ModelCommand {
         #[arg(long)]
         angle: f64,
     },
+    /// The whole structural model of a paper case (bow, struck object, contacts), as
+    /// `shipcosim case` runs it without the hydrodynamic load.
+    Case {
+        /// C1-35, C1-44, C1-56, C1-80 or C2-56.
+        case: String,
+        #[command(flatten)]
+        mesh: MeshArgs,
+    },
 }
 
 pub fn execute(c: ModelCommand) -> Result<(), CliError> {
@@ -93,7 +106,7 @@ pub fn execute(c: ModelCommand) -> Result<(), CliError> {
         ModelCommand::Bow(a) => {
             let b =
                 bow::generate(&bow::BowParams::default(), a.size()?).map_err(CliError::input)?;
-            write(&b.model, &a, "")
+            write(&b.model, &a)
         }
         ModelCommand::Column { mesh, angle } => {
             let size = mesh.size()?;
@@ -106,7 +119,7 @@ pub fn execute(c: ModelCommand) -> Result<(), CliError> {
                     .map_err(CliError::input)?;
             }
             let c = column::generate(&p, size).map_err(CliError::input)?;
-            write(&c.model, &mesh, "")
+            write(&c.model, &mesh)
         }
         ModelCommand::Plate { mesh, angle } => {
             check_angle(angle)?;
@@ -114,10 +127,11 @@ pub fn execute(c: ModelCommand) -> Result<(), CliError> {
                 bow::generate(&bow::BowParams::default(), mesh.size()?).map_err(CliError::input)?;
             let plate = RigidPlate::place(&PlateParams::at_angle(angle), &b.model.mesh.x)
                 .map_err(CliError::input)?;
-            let nodes = b.deformable_nodes();
+            let wall = plate
+                .wall(1, b.deformable_nodes())
+                .map_err(CliError::input)?;
             let mut model = b.model;
-            let nsid = model.node_sets.len() as u64 + 1;
-            model.node_sets.push(NodeSet { id: nsid, nodes });
+            model.rigid_walls.push(wall);
             println!(
                 "rigid plate at {angle}°: first contact at ({:.3}, {:.3}, {:.3}) m, normal ({:.4}, {:.4}, 0), friction {}",
                 plate.contact_point[0],
@@ -127,8 +141,23 @@ pub fn execute(c: ModelCommand) -> Result<(), CliError> {
                 plate.normal[1],
                 plate.friction
             );
-            let wall = plate.keyword(nsid, !mesh.standard);
-            write(&model, &mesh, &wall)
+            write(&model, &mesh)
+        }
+        ModelCommand::Case { case, mesh } => {
+            let case = PaperCase::find(&case).map_err(CliError::input)?;
+            let options = ModelOptions {
+                mesh: mesh.size()?,
+                self_contact: true,
+            };
+            let built = setup::build(case, options).map_err(CliError::input)?;
+            println!(
+                "{}: {} contact interfaces, {} rigid walls; the ship's rigid part is `{}`",
+                case.name,
+                built.model.contacts.len(),
+                built.model.rigid_walls.len(),
+                built.rigid_part
+            );
+            write(&built.model, &mesh)
         }
     }
 }
@@ -143,15 +172,9 @@ fn check_angle(deg: f64) -> Result<(), CliError> {
     }
 }
 
-/// Writes `model` (with the keyword text `extra` before `*END`) to the deck file and prints the
-/// parts.
-fn write(model: &Model, a: &MeshArgs, extra: &str) -> Result<(), CliError> {
-    let mut text =
-        write_deck(model, &WriteOptions { long: !a.standard }).map_err(CliError::input)?;
-    if !extra.is_empty() {
-        let end = text.rfind("*END").unwrap_or(text.len());
-        text.insert_str(end, extra);
-    }
+/// Writes `model` to the deck file and prints the parts.
+fn write(model: &Model, a: &MeshArgs) -> Result<(), CliError> {
+    let text = write_deck(model, &WriteOptions { long: !a.standard }).map_err(CliError::input)?;
     write_file(&a.out, &text)?;
     let (areas, masses) = (part_areas(model), part_masses(model));
     let tris = model.mesh.shells.iter().filter(|s| s.is_triangle()).count();

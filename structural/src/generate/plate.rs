@@ -16,7 +16,6 @@ use super::mesh_surface::{P3, add, dot, scale, sub};
 use crate::contact::Friction;
 use crate::contact::rigid_wall::{RigidWall, WallExtent, WallMotion};
 use crate::error::StructuralError;
-use crate::input::card::format_real;
 
 /// Parameters of the plate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -123,55 +122,5 @@ impl RigidPlate {
             Friction::coulomb(self.friction),
             nodes,
         )
-    }
-
-    /// The `*RIGIDWALL_PLANAR_FINITE` keyword block acting on node set `nsid` (LS-DYNA
-    /// Keyword Manual: card 1 NSID NSIDEX BOXID; card 2 tail XT YT ZT and head XH YH ZH of the
-    /// normal, FRIC; card 3 the head XHEV YHEV ZHEV of the edge vector l, whose tail is XT YT ZT,
-    /// LENL along l, LENM along m = n × l). Fields are 10 characters wide, or 20 in a deck of
-    /// the long format (`*KEYWORD LONG=Y`) when `long`; values are rounded to fit.
-    pub fn keyword(&self, nsid: u64, long: bool) -> String {
-        let w = if long { 20 } else { 10 };
-        let tail = self.corner();
-        let head = add(tail, self.normal);
-        let edge = add(tail, self.edge);
-        // Every value is finite (a placed plate), so `format_real` always has a result.
-        let f = |v: f64| format_real(v, w).unwrap_or_default();
-        let names = |n: &[&str]| -> String {
-            let mut c = String::from("$");
-            for (k, name) in n.iter().enumerate() {
-                c.push_str(&format!(
-                    "{name:>width$}",
-                    width = if k == 0 { w - 1 } else { w }
-                ));
-            }
-            c + "\n"
-        };
-        let mut s = String::new();
-        s.push_str("*RIGIDWALL_PLANAR_FINITE\n");
-        s.push_str(&format!(
-            "$ collision plate, angle {:.1} deg\n",
-            self.angle.to_degrees()
-        ));
-        s.push_str(&names(&["NSID", "NSIDEX", "BOXID"]));
-        s.push_str(&format!("{nsid:>w$}{:>w$}{:>w$}\n", 0, 0));
-        s.push_str(&names(&["XT", "YT", "ZT", "XH", "YH", "ZH", "FRIC"]));
-        let c2: String = tail
-            .iter()
-            .chain(&head)
-            .chain(&[self.friction])
-            .map(|&v| f(v))
-            .collect();
-        s.push_str(&c2);
-        s.push('\n');
-        s.push_str(&names(&["XHEV", "YHEV", "ZHEV", "LENL", "LENM"]));
-        let c3: String = edge
-            .iter()
-            .chain(&[self.length, self.height])
-            .map(|&v| f(v))
-            .collect();
-        s.push_str(&c3);
-        s.push('\n');
-        s
     }
 }

@@ -197,34 +197,3 @@ fn unsupported_contact_and_wall_fields_are_refused_by_name() {
         assert!(e.contains(field), "{cards}: {e}");
     }
 }
-
-/// The rigid plate of a paper case, written by its generator and read back by the deck reader,
-/// is the same wall: XHEV YHEV ZHEV is the head of the edge vector, not the vector itself
-/// (LS-DYNA Keyword Manual, `*RIGIDWALL_PLANAR_FINITE`), so a plate away from the origin keeps
-/// its orientation and extent.
-#[test]
-fn a_generated_finite_wall_reads_back_as_the_same_rectangle() {
-    use structural::generate::plate::{PlateParams, RigidPlate};
-    let bow = [[10.0, 4.0, -2.0], [11.0, 4.5, -1.0], [9.5, 3.0, 0.5]];
-    let plate = RigidPlate::place(&PlateParams::at_angle(56.0), &bow).unwrap();
-    let want = plate.wall(9, vec![]).unwrap();
-    let r = read(&deck(&plate.keyword(8, false))).unwrap();
-    // 10-character fields keep 6 significant digits: 1e-4 m on 10 m coordinates
-    let got = &r.model.rigid_walls[0];
-    let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-3);
-    assert!(close(got.origin, want.origin) && close(got.normal, want.normal));
-    match (got.extent, want.extent) {
-        (
-            WallExtent::Finite { l, len_l, len_m },
-            WallExtent::Finite {
-                l: l0,
-                len_l: a,
-                len_m: b,
-            },
-        ) => {
-            assert!(close(l, l0), "edge {l:?} vs {l0:?}");
-            assert!((len_l - a).abs() < 1e-3 && (len_m - b).abs() < 1e-3);
-        }
-        other => panic!("{other:?}"),
-    }
-}
