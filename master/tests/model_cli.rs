@@ -129,7 +129,8 @@ fn the_plate_deck_holds_the_bow_and_the_rigid_wall() {
 }
 
 /// `model case` writes the coupled case's whole structural model: read back, it has the same
-/// mesh, contacts (friction 0.3) and rigid wall as the model `shipcosim case` runs.
+/// mesh, contacts (friction 0.3), rigid wall and initial velocity as the model `shipcosim case`
+/// runs.
 #[test]
 fn the_case_deck_holds_the_cases_structural_model() {
     use master::case::setup::{self, ModelOptions};
@@ -149,14 +150,16 @@ fn the_case_deck_holds_the_cases_structural_model() {
         text.contains("C1-56: 1 contact interfaces, 1 rigid walls"),
         "{text}"
     );
-    let built = setup::build(
-        PaperCase::find("C1-56").unwrap(),
+    let case = PaperCase::find("C1-56").unwrap();
+    let mut built = setup::build(
+        case,
         ModelOptions {
             mesh: MeshSize::Coarse,
             self_contact: true,
         },
     )
     .unwrap();
+    built.launch(case.speed);
     let back = read(&k).model;
     assert_eq!(back.mesh.shells, built.model.mesh.shells);
     assert_eq!(back.contacts, built.model.contacts);
@@ -172,5 +175,7 @@ fn the_case_deck_holds_the_cases_structural_model() {
         other => panic!("{other:?}"),
     }
     assert_eq!(got.nodes, want.nodes);
+    // the ship's parts start at the case's 2.25 m/s
     assert_eq!(back.initial_velocities, built.model.initial_velocities);
+    assert_eq!(back.initial_velocities[0].v, [2.25, 0.0, 0.0]);
 }

@@ -17,7 +17,6 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use structural::generate::MeshSize;
-use structural::{CoSim, SolverOptions};
 
 use crate::Error;
 use crate::algorithm::{Coupling, FixedStep};
@@ -124,25 +123,8 @@ pub fn run(
             self_contact: options.self_contact,
         },
     )?;
-    // The whole ship moves at v0 when the run starts; the struck object is at rest.
-    built
-        .model
-        .initial_velocities
-        .push(structural::model::InitialVelocity {
-            target: structural::model::VelocityTarget::PartSet(built.ship_part_set),
-            v: [case.speed, 0.0, 0.0],
-            omega: [0.0; 3],
-            centre: [0.0; 3],
-        });
-    let cosim = CoSim::new(
-        &built.model,
-        &built.rigid_part,
-        SolverOptions {
-            threads: options.threads,
-            ..SolverOptions::default()
-        },
-    )
-    .map_err(in_case)?;
+    built.launch(case.speed);
+    let cosim = built.cosim(options.threads).map_err(in_case)?;
     let (x0, y0) = (
         cosim.get_real(0).map_err(in_case)?,
         cosim.get_real(1).map_err(in_case)?,

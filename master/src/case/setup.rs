@@ -16,7 +16,8 @@ use structural::generate::bow::{self, BowParams};
 use structural::generate::column::{self, ColumnParams};
 use structural::generate::merge::merge;
 use structural::generate::plate::{PlateParams, RigidPlate};
-use structural::model::{Model, PartSet};
+use structural::model::{InitialVelocity, Model, PartSet, VelocityTarget};
+use structural::{CoSim, SolverOptions, StructuralError};
 
 use super::spec::{PaperCase, Struck};
 use crate::Error;
@@ -58,6 +59,32 @@ pub struct CaseModel {
     pub bow_parts: Vec<usize>,
     /// Part indices of the deformable struck object (empty for the rigid plate).
     pub struck_parts: Vec<usize>,
+}
+
+impl CaseModel {
+    /// Starts the striking ship — its rigid part and the deformable bow — at `speed` [m/s]
+    /// along x (the heading at t = 0); the struck object stays at rest.
+    pub fn launch(&mut self, speed: f64) {
+        self.model.initial_velocities.push(InitialVelocity {
+            target: VelocityTarget::PartSet(self.ship_part_set),
+            v: [speed, 0.0, 0.0],
+            omega: [0.0; 3],
+            centre: [0.0; 3],
+        });
+    }
+
+    /// The structural co-simulation slave of the model, driving the ship's rigid part, with
+    /// `threads` element-loop threads (0: all cores).
+    pub fn cosim(&self, threads: usize) -> Result<CoSim, StructuralError> {
+        CoSim::new(
+            &self.model,
+            &self.rigid_part,
+            SolverOptions {
+                threads,
+                ..SolverOptions::default()
+            },
+        )
+    }
 }
 
 /// Builds the structural model of `case`.

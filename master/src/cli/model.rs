@@ -149,7 +149,8 @@ pub fn execute(c: ModelCommand) -> Result<(), CliError> {
                 mesh: mesh.size()?,
                 self_contact: true,
             };
-            let built = setup::build(case, options).map_err(CliError::input)?;
+            let mut built = setup::build(case, options).map_err(CliError::input)?;
+            built.launch(case.speed);
             println!(
                 "{}: {} contact interfaces, {} rigid walls; the ship's rigid part is `{}`",
                 case.name,

@@ -18,9 +18,8 @@ use std::time::Instant;
 
 use nalgebra::Vector3;
 use serde::Serialize;
+use structural::CoSim;
 use structural::generate::MeshSize;
-use structural::model::{InitialVelocity, VelocityTarget};
-use structural::{CoSim, SolverOptions};
 
 use super::scenario::{Form, Scenario};
 use crate::Error;
@@ -271,23 +270,8 @@ pub fn run(
             self_contact: options.self_contact,
         },
     )?;
-    // The striking ship (rigid part and bow) moves at v0 from the start; the struck object is
-    // at rest.
-    built.model.initial_velocities.push(InitialVelocity {
-        target: VelocityTarget::PartSet(built.ship_part_set),
-        v: [options.speed, 0.0, 0.0],
-        omega: [0.0; 3],
-        centre: [0.0; 3],
-    });
-    let mut cosim = CoSim::new(
-        &built.model,
-        &built.rigid_part,
-        SolverOptions {
-            threads: options.threads,
-            ..SolverOptions::default()
-        },
-    )
-    .map_err(in_case)?;
+    built.launch(options.speed);
+    let mut cosim = built.cosim(options.threads).map_err(in_case)?;
     // Velocity inputs and no pose: the part moves at exactly (v0, 0, 0) without rotation.
     for (name, value) in [
         ("vx", options.speed),
