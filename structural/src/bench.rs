@@ -26,6 +26,9 @@ pub struct ShellLoopFigures {
     /// /proc/self/task/*/schedstat): microseconds per element and cycle, summed over cores, so
     /// it does not grow when other processes share the cores. `None` where unavailable.
     pub step_cpu_us: Option<f64>,
+    /// The same for the busiest single thread: on free cores the step takes about this long,
+    /// so `step_cpu_us` of a 1-thread run over it estimates the parallel speed-up.
+    pub busiest_thread_cpu_us: Option<f64>,
     /// Fraction of through-thickness points that are plastic at the end.
     pub plastic_fraction: f64,
 }
@@ -114,7 +117,18 @@ pub fn shell_loop(
         s.step()?;
     }
     let total = start.elapsed().as_secs_f64();
-    let cpu = cpu0.zip(process_cpu_seconds()).map(|(a, b)| b - a);
+    let cpu1 = process_cpu_seconds();
+    let (cpu, busiest) = match (cpu0, cpu1) {
+        (Some(a), Some(b)) => {
+            let most = b
+                .iter()
+                .map(|(tid, t)| t - a.iter().find(|(u, _)| u == tid).map_or(0.0, |x| x.1))
+                .fold(0.0, f64::max);
+            let sum = |v: &[(u64, f64)]| v.iter().map(|x| x.1).sum::<f64>();
+            (Some(sum(&b) - sum(&a)), Some(most))
+        }
+        _ => (None, None),
+    };
     let el = s.element_seconds() - e0;
     let n = s.n_deformable_shells();
     let cycles = (n * steps) as f64;
@@ -130,6 +144,7 @@ pub fn shell_loop(
         element_us: el / cycles * 1e6,
         step_us: total / cycles * 1e6,
         step_cpu_us: cpu.map(|c| c / cycles * 1e6),
+        busiest_thread_cpu_us: busiest.map(|c| c / cycles * 1e6),
         plastic_fraction: s.plastic_fraction(),
     })
 }
@@ -146,8 +161,9 @@ pub const TARGET_US: f64 = 0.25;
 /// target, and the scaling. Wall-clock figures only mean something on an otherwise idle machine;
 /// the CPU figures (all threads' time on a core, per element-cycle) do not grow when other
 /// processes share the cores, so the ratios use them, and the scaling is given both from the
-/// wall clock and as 2 · CPU₁ / CPU₂ (the speed-up two free cores would give: the second
-/// thread's spinning and memory stalls count, descheduling does not). `load` is the 1-minute
+/// wall clock, as 2 · CPU₁ / CPU₂ (the speed-up two free cores would give: the second
+/// thread's spinning and memory stalls count, descheduling does not) and as CPU₁ over the
+/// busiest thread's CPU time. `load` is the 1-minute
 /// load average during the runs, printed so that a reader can judge the wall figures.
 pub fn shell_loop_report(
     one: &ShellLoopFigures,
@@ -179,11 +195,16 @@ pub fn shell_loop_report(
         c1 / TARGET_US
     ));
     if let Some(t) = two {
+        let busiest = t
+            .busiest_thread_cpu_us
+            .map_or("n/a".to_string(), |b| format!("{:.2}×", c1 / b));
         lines.push(format!(
-            "scaling 1 → {} threads: {:.2}× from CPU time (2 · CPU₁ / CPU₂), {:.2}× wall \
-             (element loop {:.2}×); target ≥ 1.8×",
+            "scaling 1 → {} threads: {:.2}× from CPU time ({} · CPU₁ / CPU₂), {busiest} from the \
+             busiest thread's CPU time (CPU₁ / CPU₂,max), {:.2}× wall (element loop {:.2}×); \
+             target ≥ 1.8×",
             t.threads,
             t.threads as f64 * c1 / cpu(t),
+            t.threads,
             one.step_us / t.step_us,
             one.element_us / t.element_us
         ));
@@ -281,15 +302,17 @@ pub fn contact_tube(
     })
 }
 
-/// CPU time of all threads of this process so far [s]: the first field of each thread's
-/// /proc/self/task/TID/schedstat (time spent on a CPU, ns). Threads that ended are not counted,
-/// so call it while the worker pool lives.
-fn process_cpu_seconds() -> Option<f64> {
-    let mut ns = 0u64;
+/// CPU time of each thread of this process so far (thread id, seconds): the first field of
+/// each thread's /proc/self/task/TID/schedstat (time spent on a CPU, ns). Threads that ended are
+/// not listed, so call it while the worker pool lives.
+fn process_cpu_seconds() -> Option<Vec<(u64, f64)>> {
+    let mut out = Vec::new();
     for entry in std::fs::read_dir("/proc/self/task").ok()? {
-        let path = entry.ok()?.path().join("schedstat");
-        let text = std::fs::read_to_string(path).ok()?;
-        ns += text.split_whitespace().next()?.parse::<u64>().ok()?;
+        let entry = entry.ok()?;
+        let tid = entry.file_name().to_str()?.parse::<u64>().ok()?;
+        let text = std::fs::read_to_string(entry.path().join("schedstat")).ok()?;
+        let ns = text.split_whitespace().next()?.parse::<u64>().ok()?;
+        out.push((tid, ns as f64 * 1e-9));
     }
-    Some(ns as f64 * 1e-9)
+    Some(out)
 }
