@@ -17,7 +17,6 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use structural::generate::MeshSize;
-use structural::{CoSim, SolverOptions};
 
 use crate::Error;
 use crate::algorithm::{Coupling, FixedStep};
@@ -41,7 +40,8 @@ pub const STRUCTURE: &str = "structure";
 /// How to run a case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CaseOptions {
-    /// Element size of the bow.
+    /// Element size of the bow and of a deformable struck object (`Paper`: the paper's 120 mm
+    /// bow and 90 mm column, §3.1–3.2; `Coarse`: 300 mm for both).
     pub mesh: MeshSize,
     /// Single-surface contact of the bow and of a deformable struck object (folds touching
     /// each other).
@@ -123,25 +123,8 @@ pub fn run(
             self_contact: options.self_contact,
         },
     )?;
-    // The whole ship moves at v0 when the run starts; the struck object is at rest.
-    built
-        .model
-        .initial_velocities
-        .push(structural::model::InitialVelocity {
-            target: structural::model::VelocityTarget::PartSet(built.ship_part_set),
-            v: [case.speed, 0.0, 0.0],
-            omega: [0.0; 3],
-            centre: [0.0; 3],
-        });
-    let cosim = CoSim::new(
-        &built.model,
-        &built.rigid_part,
-        SolverOptions {
-            threads: options.threads,
-            ..SolverOptions::default()
-        },
-    )
-    .map_err(in_case)?;
+    built.launch(case.speed);
+    let cosim = built.cosim(options.threads).map_err(in_case)?;
     let (x0, y0) = (
         cosim.get_real(0).map_err(in_case)?,
         cosim.get_real(1).map_err(in_case)?,
