@@ -58,8 +58,9 @@ pub struct Summary {
     pub peak_force: f64,
     /// ∫F_Y0 dt / ∫F_X0 dt over the loading phase [-].
     pub force_ratio: Option<f64>,
-    /// ∫F_Y0 dt / ∫F_X0 dt in contact during the first [`EARLY_WINDOW`] after the first
-    /// contact and after it [-] (the paper's split for C2-56, §4.3).
+    /// ∫F_Y0 dt / ∫F_X0 dt in contact, with the force above 5 % of its peak, during the first
+    /// [`EARLY_WINDOW`] after the first contact and after it [-] (the paper's split for C2-56,
+    /// §4.3).
     pub force_ratio_early: Option<f64>,
     pub force_ratio_late: Option<f64>,
     /// Mean |tangential| / normal force over the loading phase [-]; μ (0.3) when sliding.
@@ -171,7 +172,10 @@ impl Summary {
             }
             _ => (None, None),
         };
-        let in_contact = |p: &&Sample| p.contact_force > threshold;
+        // In contact and carrying load: above 5 % of the peak force (as the force-ratio plot),
+        // so that the ratio of the near-zero forces after release does not enter.
+        let peak = s.iter().map(Sample::force).fold(0.0, f64::max);
+        let in_contact = |p: &&Sample| p.contact_force > threshold && p.force() > 0.05 * peak;
         let t_first = start.map(|k| s[k].t);
         let (force_ratio_early, force_ratio_late) = match t_first {
             Some(t0) => (
