@@ -16,29 +16,9 @@ fn main() {
             .unwrap_or(d)
     };
     let (per_side, steps) = (arg(1, 20), arg(2, 500));
-    for threads in [1, 2] {
-        for self_contact in [false, true] {
-            let f = structural::bench::contact_tube(per_side, steps, threads, self_contact)
-                .expect("the tube crush runs");
-            println!(
-                "{} shells, {} steps, {} thread(s), {}: element {:.3} µs/element-cycle, contact \
-                 {:.3} ({:+.1} % of the element cost), whole step {:.3}; {} candidate pairs, {} \
-                 in contact",
-                f.elements,
-                f.steps,
-                f.threads,
-                if self_contact {
-                    "wall + self-contact"
-                } else {
-                    "wall only"
-                },
-                f.element_us,
-                f.contact_us,
-                100.0 * f.contact_us / f.element_us,
-                f.step_us,
-                f.candidates,
-                f.active
-            );
-        }
+    for line in
+        structural::bench::contact_tube_report(per_side, steps).expect("the tube crush runs")
+    {
+        println!("{line}");
     }
 }

@@ -316,3 +316,36 @@ fn process_cpu_seconds() -> Option<Vec<(u64, f64)>> {
     }
     Some(out)
 }
+
+/// The lines `shipcosim bench contact` and `cargo bench --bench contact_tube` print: the tube
+/// of [`contact_tube`] with `per_side` elements per side, `steps` timed steps, on 1 and 2
+/// threads, with the rigid wall alone and with self-contact, and the issue-5 target.
+pub fn contact_tube_report(per_side: usize, steps: usize) -> Result<Vec<String>, StructuralError> {
+    let mut lines = Vec::new();
+    for threads in [1, 2] {
+        for self_contact in [false, true] {
+            let f = contact_tube(per_side, steps, threads, self_contact)?;
+            lines.push(format!(
+                "{} shells, {} steps, {} thread(s), {}: element {:.3} µs/element-cycle, contact \
+                 {:.3} ({:+.1} % of the element cost), whole step {:.3}; {} candidate pairs, {} \
+                 in contact",
+                f.elements,
+                f.steps,
+                f.threads,
+                if self_contact {
+                    "wall + self-contact"
+                } else {
+                    "wall only"
+                },
+                f.element_us,
+                f.contact_us,
+                100.0 * f.contact_us / f.element_us,
+                f.step_us,
+                f.candidates,
+                f.active
+            ));
+        }
+    }
+    lines.push("target: contact adds at most 40 % to the element cost (issue 5)".into());
+    Ok(lines)
+}

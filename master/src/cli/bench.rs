@@ -54,30 +54,11 @@ pub struct BenchContactArgs {
 
 /// `shipcosim bench contact`: the element and contact passes' cost and the contact share.
 fn bench_contact(a: BenchContactArgs) -> Result<(), CliError> {
-    for threads in [1, 2] {
-        for self_contact in [false, true] {
-            let f = structural::bench::contact_tube(a.per_side, a.steps, threads, self_contact)
-                .map_err(CliError::simulation)?;
-            println!(
-                "{} shells, {} steps, {} thread(s), {}: element {:.3} µs/element-cycle, contact                  {:.3} ({:+.1} % of the element cost), whole step {:.3}; {} candidate pairs, {}                  in contact",
-                f.elements,
-                f.steps,
-                f.threads,
-                if self_contact {
-                    "wall + self-contact"
-                } else {
-                    "wall only"
-                },
-                f.element_us,
-                f.contact_us,
-                100.0 * f.contact_us / f.element_us,
-                f.step_us,
-                f.candidates,
-                f.active
-            );
-        }
+    let lines = structural::bench::contact_tube_report(a.per_side, a.steps)
+        .map_err(CliError::simulation)?;
+    for line in lines {
+        println!("{line}");
     }
-    println!("target: contact adds at most 40 % to the element cost (issue 5)");
     Ok(())
 }
 
