@@ -206,6 +206,8 @@ impl Summary {
             Struck::Column => Some(part_strain(&model.struck_parts)),
         };
         let k0 = first.ship_kinetic;
+        let strain_energy = last.strain + last.eroded;
+        let (fe_wall_time, output_wall_time) = (observer.fe_seconds(), observer.output_seconds());
         let energy_residual = s
             .iter()
             .map(|p| {
@@ -228,11 +230,9 @@ impl Summary {
             macro_step: options.step,
             end_time: last.t,
             wall_time,
-            fe_wall_time: observer.fe_seconds(),
-            output_wall_time: observer.output_seconds(),
-            coupling_overhead: (1.0
-                - (observer.fe_seconds() + observer.output_seconds()) / wall_time)
-                .max(0.0),
+            fe_wall_time,
+            output_wall_time,
+            coupling_overhead: (1.0 - (fe_wall_time + output_wall_time) / wall_time).max(0.0),
             contact_start: start.map(|k| s[k].t),
             contact_end: end.map(|k| s[k].t),
             loading_end: start.map(|_| s[k_load].t),
@@ -245,7 +245,7 @@ impl Summary {
             sliding,
             ship_kinetic_initial: k0,
             ship_kinetic_final: last.ship_kinetic,
-            strain_energy: last.strain + last.eroded,
+            strain_energy,
             eroded_energy: last.eroded,
             strain_energy_bow: part_strain(&model.bow_parts),
             strain_energy_struck,
@@ -254,8 +254,8 @@ impl Summary {
             contact_energy: last.contact,
             hydro_dissipation: last.hydro_dissipation,
             energy_residual,
-            hourglass_ratio: if last.strain + last.eroded > 0.0 {
-                last.hourglass / (last.strain + last.eroded)
+            hourglass_ratio: if strain_energy > 0.0 {
+                last.hourglass / strain_energy
             } else {
                 0.0
             },
