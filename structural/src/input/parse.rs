@@ -229,7 +229,6 @@ impl<'b, 'a> Cursor<'b, 'a> {
 
     /// The `_ID` option card: ID (10 characters) and a heading; returns the ID.
     fn id_card(&mut self) -> Result<Option<i64>> {
-        const ID: [Field; 1] = [f("ID", 10)];
         let Some(card) = self.block.cards.get(self.next) else {
             return Err(self
                 .block
@@ -246,7 +245,7 @@ impl<'b, 'a> Cursor<'b, 'a> {
                 card.text.get(..width).unwrap_or(card.text)
             }
         };
-        Fields::split(id_text, &ID, self.block.format, at)?.int(0)
+        Fields::split(id_text, &ID_CARD, self.block.format, at)?.int(0)
     }
 
     /// Refuses cards left after a keyword that takes one entry.
@@ -430,6 +429,8 @@ pub(super) const LOAD_NODE_POINT: [Field; 8] =
 pub(super) const LOAD_NODE_SET: [Field; 8] =
     tens(["NSID", "DOF", "LCID", "SF", "CID", "M1", "M2", "M3"]);
 pub(super) const CONTROL_UNITS: [Field; 4] = tens(["LENGTH", "TIME", "MASS", "TEMP"]);
+/// The `_ID` option card's ID field (the heading follows it).
+pub(super) const ID_CARD: [Field; 1] = [f("ID", 10)];
 pub(super) const CONTACT_1: [Field; 8] = tens([
     "SSID", "MSID", "SSTYP", "MSTYP", "SBOXID", "MBOXID", "SPR", "MPR",
 ]);

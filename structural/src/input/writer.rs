@@ -639,10 +639,6 @@ fn write_contacts(w: &mut Writer, model: &Model) -> Result<(), StructuralError> 
         }
         Ok(id(sid))
     };
-    const ID_CARD: [Field; 1] = [Field {
-        name: "ID",
-        width: 10,
-    }];
     for c in &model.contacts {
         // SSTYP / MSTYP: 2 part set, 4 node set
         let (kw, c1) = match &c.kind {
