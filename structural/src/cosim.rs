@@ -234,10 +234,17 @@ pub const VARIABLES: &[Variable] = &[
         "N",
         "sum of the force magnitudes of every rigid wall and two-surface contact interface (self-contact left out: its forces are internal), last substep",
     ),
+    var(
+        "contact_spurious_energy",
+        52,
+        Output,
+        "J",
+        "energy created by the penalty contacts since t = 0: what they book (stored, friction, damping) minus the work their forces took from the structure; ≈ 0 when contact conserves energy",
+    ),
 ];
 
-/// Number of output slots: value references 20 ..= 51.
-const N_OUTPUTS: usize = 32;
+/// Number of output slots: value references 20 ..= 52.
+const N_OUTPUTS: usize = 33;
 
 /// The structural co-simulation slave.
 pub struct CoSim {
@@ -342,7 +349,7 @@ impl CoSim {
     pub fn get_real(&self, vr: u32) -> Result<f64, StructuralError> {
         match vr {
             0..=11 => Ok(self.inputs[vr as usize]),
-            20..=51 if VARIABLES.iter().any(|v| v.vr == vr) => Ok(self.outputs[(vr - 20) as usize]),
+            20..=52 if VARIABLES.iter().any(|v| v.vr == vr) => Ok(self.outputs[(vr - 20) as usize]),
             _ => Err(StructuralError::Variable(format!("vr {vr} does not exist"))),
         }
     }
@@ -405,6 +412,7 @@ impl CoSim {
         self.outputs[27] = e.friction * j;
         self.outputs[28] = e.stonewall * j;
         self.outputs[29] = e.contact_damping * j;
+        self.outputs[32] = e.contact_spurious * j;
         let contacts = self.solver.contacts();
         let model = self.solver.model();
         let self_contact = |id: u64| {

@@ -25,9 +25,12 @@ pub struct Energies {
     /// Viscous contact damping (VDC) dissipation since t = 0.
     pub contact_damping: f64,
     /// Energy absorbed by rigid walls' normal constraints since t = 0 (LS-DYNA stonewall
-    /// energy; negative when a moving wall does work on the structure).
+    /// energy): what a wall's motion put in, less its work on the structure and its friction.
     pub stonewall: f64,
-    /// Work of nodal loads and of prescribed motions.
+    /// Energy created by the penalty contacts since t = 0 (see
+    /// `ContactTotals::spurious`): not part of the total, a diagnosis of its excess.
+    pub contact_spurious: f64,
+    /// Work of nodal loads and of prescribed motions, moving rigid walls included.
     pub external_work: f64,
     /// Total energy at t = 0.
     pub initial: f64,
@@ -59,12 +62,12 @@ impl Energies {
     }
 
     /// CSV header of [`Energies::csv_row`].
-    pub const CSV_HEADER: &'static str = "time,kinetic,internal,plastic,hourglass,eroded,external_work,total,energy_ratio,dt,contact_stored,friction,contact_damping,stonewall";
+    pub const CSV_HEADER: &'static str = "time,kinetic,internal,plastic,hourglass,eroded,external_work,total,energy_ratio,dt,contact_stored,friction,contact_damping,stonewall,contact_spurious";
 
     /// One CSV row.
     pub fn csv_row(&self) -> String {
         format!(
-            "{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9},{:.6e},{:.9e},{:.9e},{:.9e},{:.9e}",
+            "{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9},{:.6e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
             self.time,
             self.kinetic,
             self.internal,
@@ -78,7 +81,8 @@ impl Energies {
             self.contact_stored,
             self.friction,
             self.contact_damping,
-            self.stonewall
+            self.stonewall,
+            self.contact_spurious
         )
     }
 }

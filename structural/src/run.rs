@@ -28,6 +28,8 @@ pub struct RunSummary {
     /// Set when the model asked for no output and the defaults were written: which files, how
     /// often.
     pub notice: Option<String>,
+    /// Checks of the model that did not stop it (a contact spring near the stability limit).
+    pub warnings: Vec<String>,
 }
 
 /// Runs `model` to its termination time, writing results into `out`; `progress(fraction)` is
@@ -39,6 +41,7 @@ pub fn run(
     mut progress: impl FnMut(f64),
 ) -> Result<RunSummary, StructuralError> {
     let mut s = Solver::new(model, opts)?;
+    let warnings = s.contact_stability_warning().into_iter().collect();
     let t_end = model.control.termination_time;
     let (requests, notice) = Requests::effective(model);
     let mut db = Database::create(&requests, out, &s)?;
@@ -60,5 +63,6 @@ pub fn run(
         frames: db.frames(),
         driver: s.driver_name(),
         notice,
+        warnings,
     })
 }

@@ -23,7 +23,7 @@ use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 
 use crate::coloring::Coloring;
-use crate::contact::interface::Contacts;
+use crate::contact::interface::{Contacts, SPRING_BUDGET};
 use crate::element::B;
 use crate::element::batch::{BatchState, BatchTopo};
 use crate::element::dispatch::{self, BatchArgs, BatchDriver};
@@ -232,6 +232,26 @@ impl Solver {
     /// Contact interfaces and rigid walls, with their forces and energies of the last step.
     pub fn contacts(&self) -> &Contacts {
         &self.contacts
+    }
+
+    /// The stiffest contact spring's share of the stability budget at the current step and
+    /// masses, and its node's index ([`Contacts::spring_budget`]).
+    pub fn contact_spring_share(&self) -> (f64, usize) {
+        self.contacts.spring_budget(&self.mass, self.dt)
+    }
+
+    /// A warning when a contact spring takes more than [`SPRING_BUDGET`] of the stability
+    /// budget: the run may gain energy or diverge where that node comes into contact (LS-DYNA's
+    /// d3hsp contact time-step check). It names the node and the penalty scale that would fit.
+    pub fn contact_stability_warning(&self) -> Option<String> {
+        let (share, node) = self.contact_spring_share();
+        (share > SPRING_BUDGET).then(|| {
+            format!(
+                "contact stiffness: the penalty spring on node {} takes k·Δt²/m = {share:.3} of the stability budget 4 (more than {SPRING_BUDGET}); scale the interface's SFS/SFM by {:.2} or less, or use SOFT = 1",
+                self.model.mesh.node_ids[node],
+                SPRING_BUDGET / share
+            )
+        })
     }
 
     /// Which batch driver runs ("avx512" or "baseline").
@@ -626,7 +646,8 @@ impl Solver {
             friction: c.friction,
             contact_damping: c.damping,
             stonewall: c.stonewall,
-            external_work: self.external_work,
+            contact_spurious: c.spurious,
+            external_work: self.external_work + c.wall_input,
             initial: self.energies.initial,
             dt,
         };

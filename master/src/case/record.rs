@@ -39,7 +39,7 @@ const HYDRO: [&str; 10] = [
     "kinetic_energy",
 ];
 /// Names of the structural slave's variables read each step (structural::cosim::VARIABLES).
-const FE: [&str; 17] = [
+const FE: [&str; 18] = [
     "Fx",
     "Fy",
     "Fx_body",
@@ -57,6 +57,7 @@ const FE: [&str; 17] = [
     "external_work",
     "energy_ratio",
     "contact_force",
+    "contact_spurious_energy",
 ];
 
 /// One recorded instant (SI units; forces are those of the structure on the ship).
@@ -99,6 +100,9 @@ pub struct Sample {
     /// energy ratio total / (initial + external work) [-].
     pub fe_external_work: f64,
     pub fe_energy_ratio: f64,
+    /// Energy the penalty contacts created (booked minus the work of their forces) [J]: the
+    /// contacts' share of a residual.
+    pub contact_spurious: f64,
     /// Sum of the contact and rigid-wall force magnitudes in the structure [N]: the stop rule's
     /// measure (the force on the ship also carries the bow's vibration after release).
     pub contact_force: f64,
@@ -122,7 +126,7 @@ impl Sample {
 pub const HEADER: &str = "time [s],u [m/s],v [m/s],r [rad/s],x [m],y [m],psi [rad],\
 X_body [N],Y_body [N],N_body [N.m],F_X0 [N],F_Y0 [N],force_ratio F_Y0/F_X0 [-],\
 ship_kinetic [J],strain [J],friction [J],hourglass [J],contact [J],eroded [J],bow_kinetic [J],\
-hydro_dissipation [J],collision_work [J],energy_residual [J],fe_external_work [J],fe_energy_ratio [-]";
+hydro_dissipation [J],collision_work [J],energy_residual [J],fe_external_work [J],fe_energy_ratio [-],contact_spurious [J]";
 
 /// When the run is over: the structure's contact force ([`Sample::contact_force`]) must have
 /// been above `threshold` and then stayed below it for `quiet` seconds.
@@ -288,6 +292,7 @@ impl CaseObserver {
             fe_external_work: f[14],
             fe_energy_ratio: f[15],
             contact_force: f[16],
+            contact_spurious: f[17],
         })
     }
 
@@ -312,7 +317,7 @@ impl CaseObserver {
         };
         writeln!(
             self.csv,
-            "{:.6},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{ratio},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.9}",
+            "{:.6},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{ratio},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.9},{:.6e}",
             s.t,
             s.u,
             s.v,
@@ -336,7 +341,8 @@ impl CaseObserver {
             s.collision_work,
             residual,
             s.fe_external_work,
-            s.fe_energy_ratio
+            s.fe_energy_ratio,
+            s.contact_spurious
         )
         .map_err(out)?;
         self.rows_since_flush += 1;

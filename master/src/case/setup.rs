@@ -10,7 +10,7 @@
 //! platform" (§3.2). Self-contact, when asked for, is one single-surface interface per body.
 
 use structural::contact::Friction;
-use structural::contact::interface::{ContactDef, ContactKind};
+use structural::contact::interface::{ContactDef, ContactKind, SPRING_BUDGET};
 use structural::generate::MeshSize;
 use structural::generate::bow::{self, BowParams};
 use structural::generate::column::{self, ColumnParams};
@@ -31,13 +31,6 @@ pub const MU: f64 = 0.3;
 /// column it is the gap between the plates' faces (mid-surfaces further apart by the two half
 /// thicknesses, which the penalty contact keeps between shells).
 pub const CLEARANCE: f64 = 0.02;
-
-/// Share of the central-difference stability budget ω²Δt² ≤ 4 that one contact spring may take
-/// on one node (structural::contact::interface::Contacts::spring_budget). The elements already
-/// fill (TSSFAC · 2)² = 3.24 of it (TSSFAC = 0.9), leaving 0.76; a node can carry two springs at
-/// once (as a slave node and as a corner of a segment another node presses on), so each gets
-/// half.
-pub const SPRING_BUDGET: f64 = 0.38;
 
 /// Penalty scale factor SFS = SFM for the penalty interfaces of `model`, all defined at scale 1
 /// (k is linear in it): the largest scale ≤ 1 (LS-DYNA's default) at which every contact spring
@@ -67,9 +60,7 @@ pub fn penalty_scale(model: &Model) -> Result<f64, StructuralError> {
             ..SolverOptions::default()
         },
     )?;
-    let worst = solver
-        .contacts()
-        .spring_budget(solver.nodal_mass(), solver.dt());
+    let (worst, _) = solver.contact_spring_share();
     Ok(if worst > SPRING_BUDGET {
         SPRING_BUDGET / worst
     } else {

@@ -69,6 +69,9 @@ fn run(args: FeRunArgs) -> Result<(), CliError> {
         structural::StructuralError::InvalidModel { .. } => CliError::input(e),
         e => CliError::simulation(e),
     })?;
+    for w in &s.warnings {
+        eprintln!("shipcosim: warning: {w}");
+    }
     if let Some(n) = &s.notice {
         eprintln!("shipcosim: note: {n}");
     }

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::penalty::{PassStep, PenaltyPass, PenaltySettings, Segment, Slave, Soft};
 use super::rigid_wall::RigidWall;
-use super::self_contact::{single_surface, surface};
+use super::self_contact::surface;
 use super::{ContactEnergy, Friction, NodeVec, add, norm, scale, sub};
 use crate::error::StructuralError;
 use crate::model::Model;
@@ -172,8 +172,8 @@ impl Interface {
     ) -> Result<Interface, StructuralError> {
         let passes = match &def.kind {
             ContactKind::SurfaceToSurface { slave, master } => {
-                let (s_nodes, s_segs) = surface(model, x, slave, def.sfs);
-                let (m_nodes, m_segs) = surface(model, x, master, def.sfm);
+                let (s_nodes, s_segs) = surface(model, x, slave, def.sfs, false);
+                let (m_nodes, m_segs) = surface(model, x, master, def.sfm, false);
                 let m = margin(&s_segs, x).max(margin(&m_segs, x));
                 vec![
                     (PenaltyPass::new(s_nodes, m_segs, false, m), 1.0),
@@ -181,7 +181,7 @@ impl Interface {
                 ]
             }
             ContactKind::NodesToSurface { slave, master } => {
-                let (_, m_segs) = surface(model, x, master, def.sfm);
+                let (_, m_segs) = surface(model, x, master, def.sfm, false);
                 let m = margin(&m_segs, x);
                 let nodes = slave
                     .iter()
@@ -195,10 +195,9 @@ impl Interface {
                 vec![(PenaltyPass::new(nodes, m_segs, false, m), 1.0)]
             }
             ContactKind::SingleSurface { parts } => {
-                let (_, segs) = surface(model, x, parts, def.sfs);
+                let (slaves, segs) = surface(model, x, parts, def.sfs, true);
                 let m = margin(&segs, x);
-                let what = format!("contact {}", def.id);
-                vec![(single_surface(model, x, parts, def.sfs, m, &what)?, 1.0)]
+                vec![(PenaltyPass::new(slaves, segs, true, m), 1.0)]
             }
         };
         Ok(Interface {
@@ -217,6 +216,12 @@ impl Interface {
     }
 }
 
+/// Share of the central-difference stability budget ω²Δt² ≤ 4 that one contact spring may take
+/// on one node ([`Contacts::spring_budget`]). The elements already fill (TSSFAC · 2)² = 3.24 of
+/// it (TSSFAC = 0.9), leaving 0.76; a node can carry two springs at once (as a slave node and as
+/// a corner of a segment another node presses on), so each gets half.
+pub const SPRING_BUDGET: f64 = 0.38;
+
 /// Totals over all interfaces and walls [J], for the glstat record.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactTotals {
@@ -227,8 +232,16 @@ pub struct ContactTotals {
     /// Viscous contact damping dissipation since t = 0.
     pub damping: f64,
     /// Energy absorbed by the rigid walls' normal constraint since t = 0 (inelastic impact on
-    /// a wall; negative when a moving wall does work on the structure): −(work + friction).
+    /// a wall): input − work − friction.
     pub stonewall: f64,
+    /// Energy the rigid walls put in by their motion since t = 0 (`ContactEnergy::input`):
+    /// external work of the model.
+    pub wall_input: f64,
+    /// Energy the penalty interfaces created since t = 0: what they book (stored, friction,
+    /// damping) minus what their forces took from the structure (−work). Zero for penalty
+    /// springs that conserve energy; it grows when a node is caught deep inside a segment or
+    /// jumps between segments, and it is then the contacts' share of the energy ratio's excess.
+    pub spurious: f64,
 }
 
 /// All contact of a model: penalty interfaces and rigid walls, with the shells' erosion state.
@@ -292,13 +305,14 @@ impl Contacts {
 
     /// Largest share k Δt²/m of the central-difference stability budget (ω Δt ≤ 2, i.e.
     /// ω² Δt² ≤ 4) that one penalty spring takes on one node, at step `dt` [s] with the lumped
-    /// masses `mass` [kg]: over every segment corner with the segment's stiffness (a slave's force
-    /// reaches a corner with its weight w ≤ 1, so w² k ≤ k) and every slave node with the
-    /// stiffness it brings (its own SOFT = 0 value, or for a bare node the stiffest segment of
-    /// its pass). An explicit run whose elements already fill (TSSFAC · 2)² of the budget stays
-    /// stable only if its contact springs fit in the rest (LS-DYNA prints the same check as a
-    /// "contact time step" in d3hsp and advises scaling the offending surface's penalty).
-    pub fn spring_budget(&self, mass: &[f64], dt: f64) -> f64 {
+    /// masses `mass` [kg], and that node's index: over every segment corner with the segment's
+    /// stiffness (a slave's force reaches a corner with its weight w ≤ 1, so w² k ≤ k) and every
+    /// slave node with the stiffness it brings (its own SOFT = 0 value, or for a bare node the
+    /// stiffest segment of its pass). An explicit run whose elements already fill
+    /// (TSSFAC · 2)² of the budget stays stable only if its contact springs fit in the rest
+    /// (LS-DYNA prints the same check as a "contact time step" in d3hsp and advises scaling the
+    /// offending surface's penalty); see [`SPRING_BUDGET`]. (0, 0) without penalty contact.
+    pub fn spring_budget(&self, mass: &[f64], dt: f64) -> (f64, usize) {
         let share = |k: f64, n: usize| {
             if mass[n] > 0.0 && k.is_finite() {
                 k * dt * dt / mass[n]
@@ -306,16 +320,22 @@ impl Contacts {
                 0.0
             }
         };
-        let mut worst = 0.0f64;
+        let mut worst = (0.0f64, 0usize);
+        let mut take = |k: f64, n: usize| {
+            let s = share(k, n);
+            if s > worst.0 {
+                worst = (s, n);
+            }
+        };
         for (pass, _) in self.interfaces.iter().flat_map(|i| &i.passes) {
             let stiffest = pass.segments.iter().map(|s| s.k).fold(0.0, f64::max);
             for s in &pass.segments {
                 for &n in &s.nodes {
-                    worst = worst.max(share(s.k, n));
+                    take(s.k, n);
                 }
             }
             for s in &pass.slaves {
-                worst = worst.max(share(s.k.min(stiffest), s.node));
+                take(s.k.min(stiffest), s.node);
             }
         }
         worst
@@ -368,12 +388,14 @@ impl Contacts {
                 sum.stored += s.stored;
                 sum.friction += s.friction;
                 sum.damping += s.damping;
+                sum.work += s.work;
                 sum.max_penetration = sum.max_penetration.max(s.max_penetration);
             }
             it.force = force;
             it.energy.stored = sum.stored;
             it.energy.friction += sum.friction;
             it.energy.damping += sum.damping;
+            it.energy.work += sum.work;
             it.max_penetration = it.max_penetration.max(sum.max_penetration);
         }
         for w in &mut self.walls {
@@ -399,24 +421,27 @@ impl Contacts {
             t.stored += it.energy.stored;
             t.friction += it.energy.friction;
             t.damping += it.energy.damping;
+            t.spurious +=
+                it.energy.stored + it.energy.friction + it.energy.damping + it.energy.work;
         }
         for w in &self.walls {
             t.friction += w.energy.friction;
-            t.stonewall -= w.energy.work + w.energy.friction;
+            t.stonewall += w.energy.input - w.energy.work - w.energy.friction;
+            t.wall_input += w.energy.input;
         }
         t
     }
 
     /// CSV header of [`Contacts::sleout_rows`]: energies per interface (`kind` is `contact`
     /// or `rigidwall`).
-    pub const SLEOUT_HEADER: &'static str = "time,kind,id,stored,friction,damping,wall_work";
+    pub const SLEOUT_HEADER: &'static str = "time,kind,id,stored,friction,damping,work,input";
 
     /// One sleout row per interface and wall at time `t` [s].
     pub fn sleout_rows(&self, t: f64) -> Vec<String> {
         let row = |kind: &str, id: u64, e: &ContactEnergy| {
             format!(
-                "{t:.9e},{kind},{id},{:.9e},{:.9e},{:.9e},{:.9e}",
-                e.stored, e.friction, e.damping, e.work
+                "{t:.9e},{kind},{id},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
+                e.stored, e.friction, e.damping, e.work, e.input
             )
         };
         let mut rows: Vec<String> = self
@@ -452,6 +477,7 @@ mod tests {
     use super::*;
     use crate::mesh::Mesh;
     use crate::model::{Material, MaterialLaw, Part, ShellSection};
+    use crate::solver::{Solver, SolverOptions};
 
     /// A 1 m × 0.5 m steel plate of 4 × 2 square elements (0.25 m) with single-surface contact
     /// at scale `sf`.
@@ -492,13 +518,39 @@ mod tests {
         let mut mass = vec![2.0; model.mesh.n_nodes()];
         mass[7] = 0.5;
         let dt = 1e-5;
-        let budget = contacts.spring_budget(&mass, dt);
+        let (budget, node) = contacts.spring_budget(&mass, dt);
+        assert_eq!(node, 7);
         assert!(
             (budget - k * dt * dt / 0.5).abs() < 1e-9 * budget,
             "{budget}"
         );
         // linear in the scale factor
         let contacts = Contacts::new(&plate(1.0), &model.mesh.x).unwrap();
-        assert!((contacts.spring_budget(&mass, dt) - 2.0 * budget).abs() < 1e-9 * budget);
+        assert!((contacts.spring_budget(&mass, dt).0 - 2.0 * budget).abs() < 1e-9 * budget);
+    }
+
+    #[test]
+    fn a_solver_warns_of_a_contact_spring_beyond_the_budget_and_names_its_node() {
+        // 2 mm steel on 0.25 m elements: the SOFT = 0 spring is far too stiff for the light
+        // corner nodes at scale 1, and fits at a thousandth of it
+        let solver = Solver::new(&plate(1.0), SolverOptions::default()).unwrap();
+        let (share, node) = solver.contact_spring_share();
+        let k = 0.1 * 2.1e11 / (3.0 * 0.4) * 0.0625 / (0.25 * 2f64.sqrt());
+        let expected = k * solver.dt().powi(2) / solver.nodal_mass()[node];
+        assert!(
+            (share - expected).abs() < 1e-9 * expected,
+            "{share} vs {expected}"
+        );
+        assert!(share > 10.0 * SPRING_BUDGET, "{share}");
+        let warning = solver.contact_stability_warning().expect("a warning");
+        let id = plate(1.0).mesh.node_ids[node];
+        assert!(warning.contains(&format!("node {id} ")), "{warning}");
+        assert!(
+            warning.contains(&format!("by {:.2} or less", SPRING_BUDGET / share)),
+            "{warning}"
+        );
+        let solver = Solver::new(&plate(1e-3), SolverOptions::default()).unwrap();
+        assert!(solver.contact_spring_share().0 < SPRING_BUDGET);
+        assert_eq!(solver.contact_stability_warning(), None);
     }
 }

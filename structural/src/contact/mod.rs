@@ -107,10 +107,17 @@ pub struct ContactEnergy {
     pub friction: f64,
     /// Energy dissipated by viscous contact damping (VDC) since t = 0.
     pub damping: f64,
-    /// Work done on the structure by the interface since t = 0 (for a moving rigid wall, the
-    /// work of the wall; for a fixed wall, minus the energy absorbed by the inelastic normal
-    /// constraint and by friction).
+    /// Work done on the structure by the interface since t = 0: for a penalty interface the
+    /// work of its forces (minus LS-DYNA's sliding interface energy), for a moving rigid wall
+    /// the work of the wall, for a fixed wall minus the energy absorbed by the inelastic normal
+    /// constraint and by friction.
     pub work: f64,
+    /// Energy a rigid wall put into the model since t = 0: the work of its prescribed motion
+    /// (Σ f·V Δt, with f the force on the structure and V the wall's velocity), or the kinetic
+    /// energy a free moving wall gave up. Zero for fixed walls and penalty interfaces. What
+    /// of it is neither work on the structure nor friction, the wall's inelastic constraint
+    /// absorbed (the stonewall energy).
+    pub input: f64,
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {

@@ -224,6 +224,11 @@ pub struct PassStep {
     pub friction: f64,
     /// Damping dissipation in this step [J].
     pub damping: f64,
+    /// Work done on the structure by the contact forces over the last step, x^{n−1} → xⁿ [J]:
+    /// Σ ½ (f^{n−1} + fⁿ)·(v_s − Σ wᵢ vᵢ) Δt^{n−½}, the trapezoidal rule of the
+    /// central-difference balance (minus its running sum is LS-DYNA's sliding interface
+    /// energy).
+    pub work: f64,
     /// Number of slave nodes in contact.
     pub active: usize,
     /// Largest penetration −g of the step [m] (0 when none).
@@ -239,6 +244,8 @@ struct Contact {
     stored: f64,
     friction: f64,
     damping: f64,
+    /// Work of the contact forces on the structure over the last step (see [`PassStep::work`]).
+    work: f64,
     penetration: f64,
 }
 
@@ -272,8 +279,10 @@ pub struct PenaltyPass {
     reach: f64,
     /// Scratch: current tight boxes of the segments.
     boxes: Vec<Aabb>,
-    /// Scratch: this step's contact of each slave.
+    /// This step's contact of each slave (kept for the next step's work).
     contacts: Vec<Option<Contact>>,
+    /// Δt^{n+½} of the last step [s]: the step over which `contacts` do their work.
+    last_dt: f64,
 }
 
 impl PenaltyPass {
@@ -307,6 +316,7 @@ impl PenaltyPass {
             reach: max_s + max_m,
             boxes: Vec::new(),
             contacts: vec![None; n],
+            last_dt: 0.0,
         }
     }
 
@@ -361,12 +371,25 @@ impl PenaltyPass {
         );
         let boxes = &self.boxes;
         let cands = &self.candidates;
+        let last_dt = self.last_dt;
+        self.last_dt = dt;
         self.contacts
             .par_iter_mut()
             .zip(self.state.par_iter_mut())
             .zip(self.slaves.par_iter().enumerate())
             .for_each(|((out, st), (k, s))| {
-                *out = None;
+                // work over the last step, x^{n−1} → xⁿ = x^{n−1} + v^{n−½} Δt^{n−½}, by the
+                // trapezoidal rule of the central-difference balance: ½ (f^{n−1} + fⁿ)·Δx
+                let work = match out.take() {
+                    Some(c) if c.seg != u32::MAX => {
+                        let seg = &segs[c.seg as usize];
+                        let v_m = (0..4).fold([0.0; 3], |acc, i| {
+                            add(acc, scale(v[seg.nodes[i]].xyz(), c.weights[i]))
+                        });
+                        0.5 * dot(c.force, sub(v[s.node].xyz(), v_m)) * last_dt
+                    }
+                    _ => 0.0,
+                };
                 let alive = s.shells.is_empty() || s.shells.iter().any(|&e| shell_alive[e]);
                 let p = x[s.node];
                 let mut best: Option<(f64, u32, Projection)> = None;
@@ -396,7 +419,7 @@ impl PenaltyPass {
                         0.0
                     };
                     *st = PairState::default();
-                    if released > 0.0 {
+                    if released > 0.0 || work != 0.0 {
                         *out = Some(Contact {
                             force: [0.0; 3],
                             seg: u32::MAX,
@@ -404,6 +427,7 @@ impl PenaltyPass {
                             stored: 0.0,
                             friction: released,
                             damping: 0.0,
+                            work,
                             penetration: 0.0,
                         });
                     }
@@ -456,13 +480,15 @@ impl PenaltyPass {
                     stuck,
                     k: k_pair,
                 };
+                let force = add(scale(e, f_n), f_t);
                 *out = Some(Contact {
-                    force: add(scale(e, f_n), f_t),
+                    force,
                     seg: j,
                     weights: pr.weights,
                     stored: 0.5 * k_pair * gap * gap + spring_energy(f_t, k_pair),
                     friction,
                     damping,
+                    work: work + 0.5 * dot(force, v_rel) * last_dt,
                     penetration: -gap,
                 });
             });
@@ -470,6 +496,7 @@ impl PenaltyPass {
         for (k, c) in self.contacts.iter().enumerate() {
             let Some(c) = c else { continue };
             step.friction += c.friction;
+            step.work += c.work;
             if c.seg == u32::MAX {
                 continue;
             }
@@ -769,6 +796,57 @@ mod tests {
             v1 / v0
         );
         assert!((e1 + damp - e0).abs() < 0.01 * e0, "{e1} + {damp} vs {e0}");
+    }
+
+    /// A node of mass 0.01 kg thrown at `v0` onto the fixed unit square from `z0` with μ = 0.3,
+    /// by central differences for 4000 steps; returns (kinetic and stored energy at the end,
+    /// friction, work of the contact forces on the node, initial stored energy).
+    fn throw(z0: f64, v0: [f64; 3]) -> ([f64; 2], f64, f64, f64) {
+        let (mut pass, settings, _) = square_pass(Friction::coulomb(0.3), 0.01);
+        let (m, dt) = (0.01, 1e-5);
+        let mut x = square_nodes([0.2, 0.4, z0]);
+        let mut v = vec![[0.0; 3]; 5];
+        v[4] = v0;
+        let mass = [1.0, 1.0, 1.0, 1.0, m];
+        let (mut friction, mut work, mut stored, mut stored0) = (0.0, 0.0, 0.0, None);
+        for _ in 0..4000 {
+            let mut f = vec![[0.0; 3]; 5];
+            let s = pass.apply(&x, &v, &mass, &mut f, dt, &[true], &settings);
+            stored0.get_or_insert(s.stored);
+            friction += s.friction;
+            work += s.work;
+            stored = s.stored;
+            for k in 0..3 {
+                v[4][k] += f[4][k] * dt / m;
+                x[4][k] += v[4][k] * dt;
+            }
+        }
+        let ke = 0.5 * m * dot(v[4], v[4]);
+        ([ke, stored], friction, work, stored0.unwrap_or(0.0))
+    }
+
+    #[test]
+    fn the_work_of_the_contact_forces_pays_for_the_springs_and_the_friction() {
+        // an oblique throw that bounces and slides: the forces' work (the energy the node
+        // lost) is what the springs hold plus what friction dissipated
+        let v0 = [0.8, 0.3, -1.0];
+        let e0 = 0.5 * 0.01 * dot(v0, v0);
+        let ([ke, stored], friction, work, _) = throw(0.03, v0);
+        assert!(friction > 0.05 * e0, "friction {friction} of {e0}");
+        assert!((ke + stored + friction - e0).abs() < 2e-3 * e0);
+        assert!(
+            (work - (ke - e0)).abs() < 2e-3 * e0,
+            "work {work} vs {}",
+            ke - e0
+        );
+        let spurious = stored + friction + work;
+        assert!(spurious.abs() < 2e-3 * e0, "created {spurious} of {e0}");
+        // a node found 5 mm deep at rest: the spring pushes it out with ½ k δ² = 0.125 J that
+        // no work built, the energy contact created
+        let ([ke, stored], friction, work, stored0) = throw(0.015, [0.0; 3]);
+        assert!((stored0 - 0.125).abs() < 1e-12, "{stored0}");
+        assert!((work - 0.125).abs() < 1e-3 * 0.125, "work {work}");
+        assert!((ke + stored + friction - 0.125).abs() < 1e-3 * 0.125);
     }
 
     #[test]

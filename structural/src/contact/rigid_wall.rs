@@ -242,7 +242,7 @@ impl RigidWall {
         };
         let vw_next = add(vw, scale(n, dv_wall));
         let mut total = [0.0; 3];
-        let (mut work, mut dissipated) = (0.0, 0.0);
+        let (mut work, mut dissipated, mut driven) = (0.0, 0.0, 0.0);
         for &(k, v_star, g_star) in &self.active {
             let i = self.nodes[k];
             let m = mass[i];
@@ -269,6 +269,7 @@ impl RigidWall {
             };
             let slip = add(tangential(v_before), tangential(v_after));
             dissipated -= dot(f_t, scale(slip, 0.5 * dt_avg));
+            driven += dot(f_wall, vw) * dt_avg;
             f[i].add_xyz(f_wall);
             total = sub(total, f_wall);
             self.in_contact[k] = true;
@@ -277,9 +278,15 @@ impl RigidWall {
         self.force = total;
         self.energy.work += work;
         self.energy.friction += dissipated;
+        let ke_before = self.kinetic_energy();
         if let WallMotion::Moving { v, .. } = &mut self.motion {
             *v += dv_wall;
         }
+        self.energy.input += match self.motion {
+            WallMotion::Velocity(_) => driven,
+            WallMotion::Moving { .. } => ke_before - self.kinetic_energy(),
+            WallMotion::Fixed => 0.0,
+        };
         self.origin = add(self.origin, scale(self.velocity(), dt));
     }
 }

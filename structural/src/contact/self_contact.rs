@@ -2,28 +2,40 @@
 //! crushed shell touching each other and themselves.
 //!
 //! Every node of the set is a slave and every shell a master segment, in one pass
-//! ([`PenaltyPass`] with `exclude_own`): a node never contacts a segment it is a corner of
+//! ([`super::penalty::PenaltyPass`] with `exclude_own`): a node never contacts a segment it is a corner of
 //! (its distance to those is zero by construction). The pair (node a, segment S) and
 //! (node b of S, segment of a) are both found, so the single pass is symmetric by itself.
-//! A node's other topological neighbours lie at least one element edge away in the undeformed
-//! shell, so they are out of reach (t_s/2 + t_m/2 = t) as long as elements are longer than
-//! the shell is thick; a fold bringing them closer is a real contact. [`surface`] refuses a set
-//! whose shortest edge is not longer than the contact distance.
+//!
+//! Contact thickness: a shell's section thickness t, but at most [`EDGE_FRACTION`] = 40 % of
+//! its shortest edge (LS-DYNA's default for single-surface contacts, `*CONTROL_CONTACT`
+//! SSTHK = 0). A node's other topological neighbours lie at least one element edge away in
+//! the undeformed shell; with a contact thickness close to the edge length, a sheet bending
+//! over a few elements brings them within reach, and that spurious contact of a smooth sheet
+//! with itself is not only stiff but, with the closest point running along the neighbours'
+//! edges, gains energy in time integration. In the axial crush of a tube with 1.7 mm elements
+//! and t = 1.5 mm it made 5.5 % of the absorbed energy (halving Δt divides it by 2.9); with the
+//! limit (0.67 mm) it is below 10⁻⁵. Folds still close on themselves: touching walls stay a
+//! contact thickness apart.
 
-use super::penalty::{PenaltyPass, Segment, Slave, segment_stiffness};
+use super::penalty::{Segment, Slave, segment_stiffness};
 use super::{norm, sub};
-use crate::error::StructuralError;
 use crate::model::Model;
 
+/// Largest contact thickness of a shell in single-surface contact, as a fraction of its
+/// shortest edge (LS-DYNA, `*CONTROL_CONTACT` SSTHK = 0).
+pub const EDGE_FRACTION: f64 = 0.4;
+
 /// Slave nodes and segments of the shells of `parts` (part indices) at the positions `x`,
-/// with stiffness scale factor `sf` (SFS or SFM). Each shell's half thickness comes from its
-/// section; a node takes the largest half thickness and the smallest segment stiffness of its
-/// shells.
+/// with stiffness scale factor `sf` (SFS or SFM). Each shell's half contact thickness is half
+/// its section thickness, for a single-surface contact (`single`) at most half of
+/// [`EDGE_FRACTION`] of its shortest edge; a node takes the largest half thickness and the
+/// smallest segment stiffness of its shells.
 pub fn surface(
     model: &Model,
     x: &[[f64; 3]],
     parts: &[usize],
     sf: f64,
+    single: bool,
 ) -> (Vec<Slave>, Vec<Segment>) {
     let mut in_set = vec![false; model.parts.len()];
     for &p in parts {
@@ -38,8 +50,16 @@ pub fn surface(
         }
         let part = &model.parts[s.part];
         let (_, young, nu) = model.materials[part.material].elastic_constants();
-        let half_t = 0.5 * part.section.thickness;
-        let k = segment_stiffness(&s.nodes.map(|n| x[n]), young, nu, sf);
+        let corners = s.nodes.map(|n| x[n]);
+        let mut half_t = 0.5 * part.section.thickness;
+        if single {
+            let shortest = (0..4)
+                .map(|c| norm(sub(corners[c], corners[(c + 1) % 4])))
+                .filter(|&l| l > 0.0)
+                .fold(f64::INFINITY, f64::min);
+            half_t = half_t.min(0.5 * EDGE_FRACTION * shortest);
+        }
+        let k = segment_stiffness(&corners, young, nu, sf);
         segments.push(Segment {
             nodes: s.nodes,
             shell: e,
@@ -68,34 +88,4 @@ pub fn surface(
         }
     }
     (slaves, segments)
-}
-
-/// The single-surface pass of `parts` with search margin `margin` [m]. Errors when an element
-/// edge is not longer than the contact distance (its neighbours would touch at rest).
-pub fn single_surface(
-    model: &Model,
-    x: &[[f64; 3]],
-    parts: &[usize],
-    sf: f64,
-    margin: f64,
-    what: &str,
-) -> Result<PenaltyPass, StructuralError> {
-    let (slaves, segments) = surface(model, x, parts, sf);
-    for s in &segments {
-        let shortest = (0..4)
-            .map(|c| norm(sub(x[s.nodes[c]], x[s.nodes[(c + 1) % 4]])))
-            .filter(|&l| l > 0.0)
-            .fold(f64::INFINITY, f64::min);
-        if shortest <= 2.0 * s.half_t {
-            return Err(StructuralError::InvalidModel {
-                what: format!(
-                    "{what}: shell {} in single-surface contact",
-                    model.mesh.shells[s.shell].id
-                ),
-                expected: format!("edges longer than the shell thickness {}", 2.0 * s.half_t),
-                got: format!("an edge of {shortest}"),
-            });
-        }
-    }
-    Ok(PenaltyPass::new(slaves, segments, true, margin))
 }

@@ -2,6 +2,7 @@
 //! self-contact, against the closed-form mean crushing force.
 
 use structural::Solver;
+use structural::contact::self_contact::EDGE_FRACTION;
 use structural::generate::tube::{
     Section, TubeCase, abramowicz_jones_mean_force, circular_mean_force, effective_crush_ratio,
     half_fold, tube,
@@ -20,8 +21,13 @@ struct Crush {
     penetration: f64,
     /// Energy ratio at the end.
     ratio: f64,
+    /// Energy the self-contact created: booked (springs, friction) minus the work of its
+    /// forces [J].
+    spurious: f64,
     /// Node positions at the end [m].
     x: Vec<[f64; 3]>,
+    /// Self-contact thickness: the section's, or 40 % of the shortest edge if less [m].
+    contact_thickness: f64,
 }
 
 impl Crush {
@@ -45,7 +51,21 @@ impl Crush {
 
 /// Crushes the tube of `case`, recording the wall force over the wall's travel.
 fn crush(case: &TubeCase) -> Crush {
-    let mut s = Solver::new(&tube(case), opts()).unwrap();
+    let model = tube(case);
+    let shortest = model
+        .mesh
+        .shells
+        .iter()
+        .flat_map(|sh| {
+            (0..4).map(|c| {
+                let (a, b) = (sh.nodes[c], sh.nodes[(c + 1) % 4]);
+                let d = [0, 1, 2].map(|k| model.mesh.x[a][k] - model.mesh.x[b][k]);
+                (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+            })
+        })
+        .filter(|&l| l > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let mut s = Solver::new(&model, opts()).unwrap();
     let mut history = Vec::new();
     while s.time() < case.t_end {
         s.step().unwrap();
@@ -58,7 +78,9 @@ fn crush(case: &TubeCase) -> Crush {
         hourglass: e.hourglass,
         penetration: s.contacts().interfaces[0].max_penetration,
         ratio: e.ratio(),
+        spurious: e.contact_spurious,
         x: s.positions().to_vec(),
+        contact_thickness: case.thickness.min(EDGE_FRACTION * shortest),
     }
 }
 
@@ -175,10 +197,14 @@ fn ring_radii(case: &TubeCase, x: &[[f64; 3]]) -> (Vec<f64>, f64) {
 /// 5 m/s by a rigid wall (μ = 0.3) with single-surface self-contact (μ = 0.3), an outward
 /// half-sine trigger of 0.2 t over the top fold. A quarter of the tube is modelled (symmetry
 /// planes x = 0 and y = 0), which admits the axisymmetric mode and diamond modes of an even
-/// number of lobes: the full tube, run once (112 shells around, 254 s), folds in the same
-/// axisymmetric mode (ring spread 0.08 mm against radial excursions of 5.6 mm) with the same
-/// lobes, at a mean force of 31.8 kN (+5.1 %) and 1.7 % hourglass energy; the quarter gives
-/// 32.1 kN (+6.1 %), 1.7 %, lobes 17.1 and 18.7 mm apart, closest fold walls 0.99 t.
+/// number of lobes. The self-contact thickness is LS-DYNA's default for single-surface
+/// contact, 40 % of the shortest edge (0.67 mm = 0.45 t) here
+/// (`structural::contact::self_contact`). Measured: 29.7 kN (−1.7 %), hourglass 1.5 % of the
+/// internal energy, outward lobes 19.6 mm apart on average, closest fold walls 0.43 t, energy
+/// ratio 1.002. (With the full thickness as contact thickness, before the limit, the folds'
+/// neighbour contact created 5.5 % of the absorbed energy, and the force was +6.1 %; the
+/// full tube, run once then with 112 shells around, folded in the same axisymmetric mode
+/// as the quarter.)
 ///
 /// Reference (quasi-static, for this mode): the mean crushing force of Abramowicz & Jones
 /// (Int. J. Impact Eng. 2 (1984) 263–281), their modification of Alexander's mechanism with
@@ -192,12 +218,15 @@ fn ring_radii(case: &TubeCase, x: &[[f64; 3]]) -> (Vec<f64>, f64) {
 ///   over 0.25 mm of crush within the first H, the initial buckling) within 15 % of P_m;
 /// - the hourglass energy below 5 % of the internal energy;
 /// - the mode is the formula's: axisymmetric (every ring of nodes round within a tenth of the
-///   largest radial excursion of the folds), with outward lobes 2H apart (within 20 %), one
-///   per δ_e of crush (within one);
-/// - no interpenetration: the self-contact's largest penetration over the run below t/3, and
-///   at the end no two walls of a folded meridian closer than 2t/3 (touching walls sit t
-///   apart; a wall that crossed another would come closer than that first);
-/// - energy closes within 2 %.
+///   largest radial excursion of the folds), with outward lobes 2H apart on average over the
+///   first to the last (within 20 %; a single spacing is quantized by the 1.7 mm rings, 10 %
+///   of 2H at each end), one per δ_e of crush (within one);
+/// - no interpenetration: the self-contact's largest penetration over the run below a third
+///   of the contact thickness t_c, and at the end no two walls of a folded meridian closer
+///   than 2 t_c/3 (touching walls sit t_c apart; a wall that crossed another would come
+///   closer than that first);
+/// - energy closes within 2 % (the rigid wall's driven work is the input), and the contact
+///   creates less than 0.1 % of the internal energy (booked minus the work of its forces).
 #[test]
 fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_mean_force() {
     let case = circular_case();
@@ -215,7 +244,10 @@ fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_me
         .filter(|&j| radii[j] - r0 > t && radii[j] > radii[j - 1] && radii[j] >= radii[j + 1])
         .map(|j| j as f64 * dz)
         .collect();
-    let spacing: Vec<f64> = lobes.windows(2).map(|w| w[1] - w[0]).collect();
+    let spacing = match lobes.as_slice() {
+        [first, .., last] => (last - first) / (lobes.len() - 1) as f64,
+        _ => f64::NAN,
+    };
     let delta_e = effective_crush_ratio(d, t) * 2.0 * h;
     // Alexander (1960): P = 20.73 M₀ (D/t)^½ with M₀ = σ₀ t² / (2√3)
     let alexander = 20.73 * case.sigma0 * t * t / (2.0 * 3f64.sqrt()) * (d / t).sqrt()
@@ -223,13 +255,15 @@ fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_me
     let closest = closest_fold_walls(&case, &c.x);
     println!(
         "circular: first peak at {:.2} mm, mean wall force after it {mean:.0} N ({:+.1} % of \
-         P_m = {p_m:.0} N; {:+.1} % of Alexander's {alexander:.0} N), hourglass/internal {:.4}, max penetration {:.3} t, closest fold \
-         walls {:.3} t, ring spread {:.3} mm of excursion {:.2} mm, outward lobes at {:?} mm \
-         (2H = {:.2} mm), crush / δ_e = {:.2}, energy ratio {:.4}",
+         P_m = {p_m:.0} N; {:+.1} % of Alexander's {alexander:.0} N), hourglass/internal {:.4}, contact thickness {:.3} t, max penetration {:.3} t, closest fold \
+         walls {:.3} t, ring spread {:.3} mm of excursion {:.2} mm, outward lobes at {:?} mm, \
+         {:.2} mm apart on average (2H = {:.2} mm), crush / δ_e = {:.2}, energy ratio {:.4}, contact-created energy {:.2e} \
+         of the internal",
         1e3 * peak,
         100.0 * (mean / p_m - 1.0),
         100.0 * (mean / alexander - 1.0),
         c.hourglass / c.internal,
+        c.contact_thickness / t,
         c.penetration / t,
         closest / t,
         1e3 * spread,
@@ -238,9 +272,11 @@ fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_me
             .iter()
             .map(|z| (1e4 * z).round() / 10.0)
             .collect::<Vec<_>>(),
+        1e3 * spacing,
         2e3 * h,
         c.crush() / delta_e,
-        c.ratio
+        c.ratio,
+        c.spurious / c.internal
     );
     assert!((mean - p_m).abs() < 0.15 * p_m, "{mean} vs {p_m}");
     assert!(
@@ -251,7 +287,7 @@ fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_me
     );
     assert!(spread < 0.1 * excursion, "spread {spread} of {excursion}");
     assert!(
-        spacing.len() >= 2 && spacing.iter().all(|s| (s - 2.0 * h).abs() < 0.2 * 2.0 * h),
+        lobes.len() >= 3 && (spacing - 2.0 * h).abs() < 0.2 * 2.0 * h,
         "lobes at {lobes:?}, 2H = {}",
         2.0 * h
     );
@@ -261,13 +297,23 @@ fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_me
         lobes.len(),
         c.crush() / delta_e
     );
+    let t_c = c.contact_thickness;
     assert!(
-        c.penetration > 0.0 && c.penetration < t / 3.0,
-        "penetration {}",
+        c.penetration > 0.0 && c.penetration < t_c / 3.0,
+        "penetration {} of {t_c}",
         c.penetration
     );
-    assert!(closest > 2.0 * t / 3.0, "closest walls {closest}");
+    assert!(
+        closest > 2.0 * t_c / 3.0,
+        "closest walls {closest} of {t_c}"
+    );
     assert!((c.ratio - 1.0).abs() < 0.02, "energy ratio {}", c.ratio);
+    assert!(
+        c.spurious.abs() < 1e-3 * c.internal,
+        "contact created {} of {}",
+        c.spurious,
+        c.internal
+    );
 }
 
 /// C = 50 mm, t = 1.5 mm, σ₀ = 250 MPa (perfectly plastic), 5 mm shells, crushed by 45 mm at
@@ -302,13 +348,15 @@ fn a_square_tube_absorbs_the_abramowicz_jones_crushing_energy_and_folds_without_
     println!(
         "square: internal energy / crush {absorbed:.0} N ({:+.1} % of Abramowicz & Jones \
          {p_m:.0} N), mean wall force after the first peak at {:.2} mm {wall:.0} N ({:+.1} %), \
-         hourglass/internal {:.3}, max penetration {:.3} t, energy ratio {:.4}",
+         hourglass/internal {:.3}, max penetration {:.3} t, energy ratio {:.4}, contact-created \
+         energy {:.2e} of the internal",
         100.0 * (absorbed / p_m - 1.0),
         1e3 * peak,
         100.0 * (wall / p_m - 1.0),
         c.hourglass / c.internal,
         c.penetration / case.thickness,
-        c.ratio
+        c.ratio,
+        c.spurious / c.internal
     );
     assert!((absorbed - p_m).abs() < 0.15 * p_m, "{absorbed} vs {p_m}");
     let t = case.thickness;
@@ -318,4 +366,10 @@ fn a_square_tube_absorbs_the_abramowicz_jones_crushing_energy_and_folds_without_
         c.penetration
     );
     assert!((c.ratio - 1.0).abs() < 0.02, "energy ratio {}", c.ratio);
+    assert!(
+        c.spurious.abs() < 1e-3 * c.internal,
+        "contact created {} of {}",
+        c.spurious,
+        c.internal
+    );
 }
