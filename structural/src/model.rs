@@ -424,6 +424,28 @@ pub struct Control {
     pub frame_interval: Option<f64>,
     /// Averaging window for the force/moment on rigid parts [s]; `None`: the energy interval.
     pub rigid_force_window: Option<f64>,
+    /// Global contact settings (`*CONTROL_CONTACT`).
+    pub contact: ContactControl,
+}
+
+/// Global contact settings (`*CONTROL_CONTACT`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactControl {
+    /// Penalty scale of every interface's SOFT = 0 stiffness (SLSFAC, default 0.1).
+    pub slsfac: f64,
+    /// Single-surface contacts take the full section thickness (SSTHK = 1) instead of at most
+    /// 40 % of each shell's shortest edge (SSTHK = 0, the default;
+    /// `crate::contact::self_contact::EDGE_FRACTION`).
+    pub full_thickness: bool,
+}
+
+impl Default for ContactControl {
+    fn default() -> Self {
+        ContactControl {
+            slsfac: crate::contact::penalty::SLSFAC,
+            full_thickness: false,
+        }
+    }
 }
 
 impl Default for Control {
@@ -436,6 +458,7 @@ impl Default for Control {
             energy_interval: None,
             frame_interval: None,
             rigid_force_window: None,
+            contact: ContactControl::default(),
         }
     }
 }

@@ -837,6 +837,52 @@ fn unsupported_options_are_refused_by_name() {
 }
 
 #[test]
+fn control_contact_sets_the_penalty_scale_and_the_single_surface_thickness() {
+    let read =
+        |cards: &str| read_text(&BASE.replace("*END", &format!("*CONTROL_CONTACT\n{cards}*END")));
+    let defaults = read("\n").unwrap().model.control.contact;
+    assert_eq!((defaults.slsfac, defaults.full_thickness), (0.1, false));
+    let r = read(&format!("{:>10}{:>10}{:>10}\n{:>60}\n", 0.05, 0, 1, 1)).unwrap();
+    let c = r.model.control.contact;
+    assert_eq!((c.slsfac, c.full_thickness), (0.05, true));
+    // ISLCHK = 1, common in decks, is read without effect and said so
+    assert!(
+        r.warnings.iter().any(|w| w
+            .to_string()
+            .contains("*CONTROL_CONTACT field ISLCHK is ignored")),
+        "{:?}",
+        r.warnings
+    );
+    // the first of four optional further cards, read without effect
+    let r = read(&format!("\n\n{:>10}\n", 0.2)).unwrap();
+    assert!(
+        r.warnings.iter().any(|w| w
+            .to_string()
+            .contains("*CONTROL_CONTACT field SFRIC is ignored")),
+        "{:?}",
+        r.warnings
+    );
+    let e = error_of(&BASE.replace(
+        "*END",
+        &format!("*CONTROL_CONTACT\n{:>10}{:>10}\n*END", 0.1, 1.0),
+    ));
+    assert!(
+        e.starts_with("err.k:26: *CONTROL_CONTACT field RWPNAL: expected 0 or blank (rigid walls are kinematic constraints)"),
+        "{e}"
+    );
+    let e = error_of(&BASE.replace("*END", &format!("*CONTROL_CONTACT\n\n{:>60}\n*END", 2)));
+    assert!(
+        e.starts_with("err.k:27: *CONTROL_CONTACT field SSTHK: expected 0 (at most 40 % of the shortest edge) or 1"),
+        "{e}"
+    );
+    let e = error_of(&BASE.replace("*END", &format!("*CONTROL_CONTACT\n{:>10}\n*END", -0.1)));
+    assert!(
+        e.starts_with("err.k:26: *CONTROL_CONTACT field SLSFAC: expected a penalty scale > 0"),
+        "{e}"
+    );
+}
+
+#[test]
 fn malformed_cards_and_declarations() {
     let e = error_of(&format!("  stray card\n{BASE}"));
     assert!(
@@ -1132,12 +1178,17 @@ fn contacts_and_rigid_walls_round_trip() {
     )
     .unwrap();
     model.rigid_walls = vec![finite, moving];
+    model.control.contact = structural::model::ContactControl {
+        slsfac: 0.05,
+        full_thickness: true,
+    };
     model.validate().unwrap();
     let text = write_deck(&model, &WriteOptions { long: true }).unwrap();
     let back = read_deck_text(Path::new("contacts.k"), &text, &ReadOptions::default())
         .unwrap_or_else(|e| panic!("{e}\n{text}"));
     let b = &back.model;
     assert_eq!(b.contacts, model.contacts);
+    assert_eq!(b.control.contact, model.control.contact);
     assert_eq!(b.rigid_walls.len(), 2);
     for (got, want) in b.rigid_walls.iter().zip(&model.rigid_walls) {
         let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12);

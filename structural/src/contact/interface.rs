@@ -530,6 +530,35 @@ mod tests {
     }
 
     #[test]
+    fn control_contact_sets_single_surface_thickness_and_penalty_scale() {
+        // 0.25 m elements: a 0.2 m section exceeds 40 % of the edge (0.1 m)
+        let mut model = plate(1.0);
+        model.parts[0].section = ShellSection::new(1, 0.2);
+        let half_t = |m: &Model| {
+            let c = Contacts::new(m, &m.mesh.x).unwrap();
+            let pass = &c.interfaces[0].passes[0].0;
+            (
+                pass.segments[0].half_t,
+                pass.slaves[0].half_t,
+                pass.segments[0].k,
+            )
+        };
+        let (seg, slave, k) = half_t(&model);
+        assert!(
+            (seg - 0.05).abs() < 1e-12 && (slave - 0.05).abs() < 1e-12,
+            "{seg} {slave}"
+        );
+        model.control.contact.full_thickness = true;
+        model.control.contact.slsfac = 0.2;
+        let (seg, slave, k2) = half_t(&model);
+        assert!(
+            (seg - 0.1).abs() < 1e-12 && (slave - 0.1).abs() < 1e-12,
+            "{seg} {slave}"
+        );
+        assert!((k2 - 2.0 * k).abs() < 1e-9 * k, "{k2} vs 2 × {k}");
+    }
+
+    #[test]
     fn a_solver_warns_of_a_contact_spring_beyond_the_budget_and_names_its_node() {
         // 2 mm steel on 0.25 m elements: the SOFT = 0 spring is far too stiff for the light
         // corner nodes at scale 1, and fits at a thousandth of it

@@ -51,15 +51,16 @@ pub enum Soft {
     MassAndTimeStep,
 }
 
-/// SOFT = 0 stiffness of a shell segment [N/m]: k₀ = SLSFAC · `sf` · K A / max diagonal, with
-/// K = E / (3 (1 − 2ν)) (LS-DYNA Theory Manual, penalty method, shell segments).
-pub fn segment_stiffness(corners: &[[f64; 3]; 4], young: f64, nu: f64, sf: f64) -> f64 {
+/// SOFT = 0 stiffness of a shell segment [N/m]: k₀ = `scale` · K A / max diagonal, with
+/// `scale` = SLSFAC · SF and K = E / (3 (1 − 2ν)) (LS-DYNA Theory Manual, penalty method,
+/// shell segments).
+pub fn segment_stiffness(corners: &[[f64; 3]; 4], young: f64, nu: f64, scale: f64) -> f64 {
     let bulk = young / (3.0 * (1.0 - 2.0 * nu));
     let [a, b, c, d] = *corners;
     let area = 0.5 * norm(cross(sub(c, a), sub(d, b)));
     let diag = norm(sub(c, a)).max(norm(sub(d, b)));
     if diag > 0.0 {
-        SLSFAC * sf * bulk * area / diag
+        scale * bulk * area / diag
     } else {
         0.0
     }
@@ -862,7 +863,7 @@ mod tests {
             [0.1, 0.1, 0.0],
             [0.0, 0.1, 0.0],
         ];
-        let k0 = segment_stiffness(&c, 2.1e11, 0.3, 1.0);
+        let k0 = segment_stiffness(&c, 2.1e11, 0.3, SLSFAC);
         let expected = 0.1 * 2.1e11 / (3.0 * 0.4) * 0.01 / (0.1 * 2f64.sqrt());
         assert!((k0 - expected).abs() < 1e-9 * expected);
     }

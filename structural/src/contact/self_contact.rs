@@ -15,7 +15,8 @@
 //! edges, gains energy in time integration. In the axial crush of a tube with 1.7 mm elements
 //! and t = 1.5 mm it made 5.5 % of the absorbed energy (halving Δt divides it by 2.9); with the
 //! limit (0.67 mm) it is below 10⁻⁵. Folds still close on themselves: touching walls stay a
-//! contact thickness apart.
+//! contact thickness apart. `*CONTROL_CONTACT` SSTHK = 1 (`Control::contact`) keeps the section
+//! thickness, as in LS-DYNA.
 
 use super::penalty::{Segment, Slave, segment_stiffness};
 use super::{norm, sub};
@@ -26,9 +27,10 @@ use crate::model::Model;
 pub const EDGE_FRACTION: f64 = 0.4;
 
 /// Slave nodes and segments of the shells of `parts` (part indices) at the positions `x`,
-/// with stiffness scale factor `sf` (SFS or SFM). Each shell's half contact thickness is half
-/// its section thickness, for a single-surface contact (`single`) at most half of
-/// [`EDGE_FRACTION`] of its shortest edge; a node takes the largest half thickness and the
+/// with stiffness scale factor `sf` (SFS or SFM; the model's SLSFAC multiplies it). Each
+/// shell's half contact thickness is half its section thickness, for a single-surface contact
+/// (`single`) at most half of [`EDGE_FRACTION`] of its shortest edge unless the model asks
+/// for the full thickness (SSTHK = 1); a node takes the largest half thickness and the
 /// smallest segment stiffness of its shells.
 pub fn surface(
     model: &Model,
@@ -52,14 +54,14 @@ pub fn surface(
         let (_, young, nu) = model.materials[part.material].elastic_constants();
         let corners = s.nodes.map(|n| x[n]);
         let mut half_t = 0.5 * part.section.thickness;
-        if single {
+        if single && !model.control.contact.full_thickness {
             let shortest = (0..4)
                 .map(|c| norm(sub(corners[c], corners[(c + 1) % 4])))
                 .filter(|&l| l > 0.0)
                 .fold(f64::INFINITY, f64::min);
             half_t = half_t.min(0.5 * EDGE_FRACTION * shortest);
         }
-        let k = segment_stiffness(&corners, young, nu, sf);
+        let k = segment_stiffness(&corners, young, nu, model.control.contact.slsfac * sf);
         segments.push(Segment {
             nodes: s.nodes,
             shell: e,

@@ -245,6 +245,14 @@ pub struct Timestep {
     pub loc: Loc,
 }
 
+/// `*CONTROL_CONTACT`: SLSFAC and SSTHK.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactControl {
+    pub slsfac: f64,
+    pub full_thickness: bool,
+    pub loc: Loc,
+}
+
 /// The ASCII time-history files of `*DATABASE_...` that are written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DatabaseFile {
@@ -373,6 +381,8 @@ pub struct Deck {
     /// `*CONTROL_TERMINATION` ENDTIM and where.
     pub termination: Option<(f64, Loc)>,
     pub timestep: Option<Timestep>,
+    /// `*CONTROL_CONTACT`.
+    pub control_contact: Option<ContactControl>,
     /// `*DATABASE_...` output requests.
     pub database: DatabaseCards,
     /// Keywords not in the subset: name → (blocks, first location).

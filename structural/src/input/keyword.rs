@@ -732,6 +732,10 @@ pub fn to_model(mut deck: Deck, options: &ReadOptions) -> Result<(Model, Vec<War
             message: "the deck has no *CONTROL_TERMINATION: end time 0".into(),
         }),
     }
+    if let Some(c) = deck.control_contact {
+        model.control.contact.slsfac = c.slsfac;
+        model.control.contact.full_thickness = c.full_thickness;
+    }
     if let Some(t) = deck.timestep {
         model.control.dt_scale = t.tssfac;
         model.control.mass_scaling_dt = (t.dt2ms < 0.0).then(|| t.tssfac * -t.dt2ms);

@@ -77,6 +77,7 @@ const KEYWORDS: &[(&str, &[&str], Handler)] = &[
     ("CONTROL_TERMINATION", &[], Parser::control_termination),
     ("CONTROL_TIMESTEP", &[], Parser::control_timestep),
     ("CONTROL_HOURGLASS", &[], Parser::control_hourglass),
+    ("CONTROL_CONTACT", &[], Parser::control_contact),
     ("HOURGLASS", &["TITLE"], Parser::hourglass),
     ("LOAD_NODE_POINT", &["ID"], Parser::load_node_point),
     ("LOAD_NODE_SET", &["ID"], Parser::load_node_set),
@@ -422,6 +423,27 @@ pub(super) const TIMESTEP_2: [Field; 8] = tens([
     "DT2MSF", "DT2MSLC", "IMSCL", "(unused)", "(unused)", "RMSCL", "EMSCL", "IHDO",
 ]);
 pub(super) const CONTROL_HOURGLASS: [Field; 2] = tens(["IHQ", "QH"]);
+pub(super) const CONTROL_CONTACT_1: [Field; 8] = tens([
+    "SLSFAC", "RWPNAL", "ISLCHK", "SHLTHK", "PENOPT", "THKCHG", "ORIEN", "ENMASS",
+]);
+pub(super) const CONTROL_CONTACT_2: [Field; 8] = tens([
+    "USRSTR", "USRFRC", "NSBCS", "INTERM", "XPENE", "SSTHK", "ECDT", "TIEDPRJ",
+]);
+/// Optional cards 3–6 of `*CONTROL_CONTACT`, read without effect.
+const CONTROL_CONTACT_REST: [[Field; 8]; 4] = [
+    tens([
+        "SFRIC", "FDRIC", "VFC", "TH", "TH_SF", "PEN_SF", "PTSCL", "(unused)",
+    ]),
+    tens([
+        "IGNORE", "FRCENG", "SKIPRWG", "OUTSEG", "SPOTSTP", "SPOTDEL", "SPOTHIN", "(unused)",
+    ]),
+    tens([
+        "ISYM", "NSEROD", "RWGAPS", "RWGDTH", "RWKSF", "ICOV", "SWRADF", "ITHOFF",
+    ]),
+    tens([
+        "SHLEDG", "PSTIFF", "ITHCNT", "TDCNOF", "FTALL", "(unused)", "SHLTRW", "IGACTC",
+    ]),
+];
 pub(super) const HOURGLASS: [Field; 8] =
     tens(["HGID", "IHQ", "QM", "IBQ", "Q1", "Q2", "QB/VDC", "QW"]);
 pub(super) const LOAD_NODE_POINT: [Field; 8] =
@@ -1357,6 +1379,64 @@ impl Parser {
             id: 0,
             kind: Some(kind),
             coefficient: qh,
+            loc,
+        });
+        cur.end()
+    }
+
+    /// `*CONTROL_CONTACT`: SLSFAC RWPNAL ISLCHK SHLTHK PENOPT THKCHG ORIEN ENMASS / USRSTR
+    /// USRFRC NSBCS INTERM XPENE SSTHK ECDT TIEDPRJ / up to four more cards. Honoured: SLSFAC
+    /// (blank or 0 is 0.1) and SSTHK (0: a single-surface contact's thickness is at most 40 %
+    /// of a shell's shortest edge; 1: the section thickness). Refused when set: RWPNAL (rigid
+    /// walls are kinematic constraints). Every other field is read without effect (warned).
+    fn control_contact(&mut self, b: &Block<'_>, _: Options) -> Result<()> {
+        let mut cur = Cursor::new(b);
+        let c1 = cur.card(&CONTROL_CONTACT_1, "first")?;
+        let slsfac = match c1.real_or(0, 0.0)? {
+            0.0 => crate::contact::penalty::SLSFAC,
+            v if v > 0.0 => v,
+            _ => return Err(c1.error(0, "a penalty scale > 0")),
+        };
+        c1.refuse_real(1, "rigid walls are kinematic constraints")?;
+        self.ignore(&c1, 2, "initial penetrations are not checked")?;
+        self.ignore(
+            &c1,
+            3,
+            "automatic contacts always offset by the shell thickness",
+        )?;
+        self.ignore(&c1, 4, "the penalty stiffness is each contact's SOFT")?;
+        self.ignore(&c1, 5, "the contact thickness is the initial section's")?;
+        self.ignore(&c1, 6, "automatic contacts need no orientation")?;
+        self.ignore(&c1, 7, "nodes of eroded shells leave the contact")?;
+        let mut full_thickness = false;
+        if let Some(c2) = cur.opt_card(&CONTROL_CONTACT_2)? {
+            for k in [0, 1, 3, 4, 6, 7] {
+                self.ignore(&c2, k, "not part of this contact algorithm")?;
+            }
+            self.ignore(&c2, 2, "the search re-sorts by the nodes' travel")?;
+            full_thickness = match c2.int_or(5, 0)? {
+                0 => false,
+                1 => true,
+                _ => {
+                    return Err(c2.error(
+                        5,
+                        "0 (at most 40 % of the shortest edge) or 1 (the section thickness)",
+                    ));
+                }
+            };
+        }
+        for layout in &CONTROL_CONTACT_REST {
+            let Some(c) = cur.opt_card(layout)? else {
+                break;
+            };
+            for k in 0..8 {
+                self.ignore(&c, k, "not part of this contact algorithm")?;
+            }
+        }
+        let loc = self.loc_of(&c1);
+        self.deck.control_contact = Some(ContactControl {
+            slsfac,
+            full_thickness,
             loc,
         });
         cur.end()

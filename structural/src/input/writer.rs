@@ -167,6 +167,27 @@ pub fn write_deck(model: &Model, options: &WriteOptions) -> Result<String, Struc
         &[ihq(&c.hourglass), r(c.hourglass.coefficient)],
     )?;
 
+    if c.contact != ContactControl::default() {
+        w.keyword("CONTROL_CONTACT");
+        w.card(
+            "CONTROL_CONTACT",
+            &CONTROL_CONTACT_1,
+            &[r(c.contact.slsfac)],
+        )?;
+        w.card(
+            "CONTROL_CONTACT",
+            &CONTROL_CONTACT_2,
+            &[
+                V::Blank,
+                V::Blank,
+                V::Blank,
+                V::Blank,
+                V::Blank,
+                V::I(i64::from(c.contact.full_thickness)),
+            ],
+        )?;
+    }
+
     // Sections: one per distinct (id, values); a reused id with other values is renumbered.
     let mut sections: Vec<ShellSection> = Vec::new();
     let mut part_section = Vec::with_capacity(model.parts.len());
