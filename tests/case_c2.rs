@@ -9,7 +9,7 @@ use master::case::setup::{self, ModelOptions};
 use master::case::{self, CaseOptions, PaperCase};
 use master::fmu::StderrSink;
 use shipcosim_tests::hydro::packed_fmu;
-use structural::contact::interface::ContactKind;
+use structural::contact::interface::{ContactKind, SPRING_BUDGET};
 use structural::generate::MeshSize;
 
 /// Latest end of the coupled run [s]: the contact ends near 2.8 s on the coarse meshes and the
@@ -93,7 +93,7 @@ fn c2_56_model_holds_the_bow_and_the_fixed_column_with_one_interface() {
 
 /// The penalty springs fit in the explicit step's stability budget. Central differences are
 /// stable for ω Δt ≤ 2 (ω²Δt² ≤ 4); the elements fill (TSSFAC · 2)² = 3.24 of it (TSSFAC = 0.9),
-/// leaving 0.76, of which one spring takes at most half (setup::SPRING_BUDGET = 0.38). At
+/// leaving 0.76, of which one spring takes at most half (SPRING_BUDGET = 0.38). At
 /// LS-DYNA's default scale 1 the coarse bow's thin plates need more than the whole 0.76 — the
 /// instability of the first coarse C2-56 runs — so the case scales every interface down to
 /// the budget, and by no more than that.
@@ -109,9 +109,9 @@ fn c2_56_contact_springs_fit_in_the_explicit_stability_budget() {
     );
     let cosim = m.cosim(1).unwrap();
     let s = cosim.solver();
-    let budget = s.contacts().spring_budget(s.nodal_mass(), s.dt());
+    let (budget, _) = s.contact_spring_share();
     assert!(
-        (budget - setup::SPRING_BUDGET).abs() < 1e-9,
+        (budget - SPRING_BUDGET).abs() < 1e-9,
         "worst spring {budget} at scale {scale}"
     );
     assert!(
