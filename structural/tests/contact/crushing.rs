@@ -26,8 +26,34 @@ struct Crush {
     spurious: f64,
     /// Node positions at the end [m].
     x: Vec<[f64; 3]>,
-    /// Self-contact thickness: the section's, or 40 % of the shortest edge if less [m].
+    /// Smallest self-contact thickness of a shell, as the solver took it [m].
     contact_thickness: f64,
+}
+
+impl Crush {
+    /// The checks both tubes share: no interpenetration (the self-contact's largest penetration
+    /// over the run below a third of the contact thickness), energy closing within 2 % (the
+    /// wall's driven work is the input), and the contact creating less than 0.1 % of the
+    /// internal energy (booked minus the work of its forces).
+    fn assert_contact_holds_and_energy_closes(&self) {
+        let t_c = self.contact_thickness;
+        assert!(
+            self.penetration > 0.0 && self.penetration < t_c / 3.0,
+            "penetration {} of {t_c}",
+            self.penetration
+        );
+        assert!(
+            (self.ratio - 1.0).abs() < 0.02,
+            "energy ratio {}",
+            self.ratio
+        );
+        assert!(
+            self.spurious.abs() < 1e-3 * self.internal,
+            "contact created {} of {}",
+            self.spurious,
+            self.internal
+        );
+    }
 }
 
 impl Crush {
@@ -52,19 +78,6 @@ impl Crush {
 /// Crushes the tube of `case`, recording the wall force over the wall's travel.
 fn crush(case: &TubeCase) -> Crush {
     let model = tube(case);
-    let shortest = model
-        .mesh
-        .shells
-        .iter()
-        .flat_map(|sh| {
-            (0..4).map(|c| {
-                let (a, b) = (sh.nodes[c], sh.nodes[(c + 1) % 4]);
-                let d = [0, 1, 2].map(|k| model.mesh.x[a][k] - model.mesh.x[b][k]);
-                (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
-            })
-        })
-        .filter(|&l| l > 0.0)
-        .fold(f64::INFINITY, f64::min);
     let mut s = Solver::new(&model, opts()).unwrap();
     let mut history = Vec::new();
     while s.time() < case.t_end {
@@ -80,7 +93,12 @@ fn crush(case: &TubeCase) -> Crush {
         ratio: e.ratio(),
         spurious: e.contact_spurious,
         x: s.positions().to_vec(),
-        contact_thickness: case.thickness.min(EDGE_FRACTION * shortest),
+        contact_thickness: s.contacts().interfaces[0].passes[0]
+            .0
+            .segments
+            .iter()
+            .map(|g| 2.0 * g.half_t)
+            .fold(f64::INFINITY, f64::min),
     }
 }
 
@@ -297,23 +315,20 @@ fn a_circular_tube_crushes_axisymmetrically_at_the_alexander_abramowicz_jones_me
         lobes.len(),
         c.crush() / delta_e
     );
-    let t_c = c.contact_thickness;
+    // LS-DYNA's cap: 40 % of the shortest edge, the ring's chord D sin(π / 4n) (n = 28 per
+    // quarter) against the axial L / 47
+    let chord = d * (std::f64::consts::PI / (4.0 * case.per_side as f64)).sin();
+    let t_c = EDGE_FRACTION * chord.min(case.length / case.along as f64);
     assert!(
-        c.penetration > 0.0 && c.penetration < t_c / 3.0,
-        "penetration {} of {t_c}",
-        c.penetration
+        (c.contact_thickness - t_c).abs() < 1e-3 * t_c,
+        "contact thickness {} vs {t_c}",
+        c.contact_thickness
     );
     assert!(
         closest > 2.0 * t_c / 3.0,
         "closest walls {closest} of {t_c}"
     );
-    assert!((c.ratio - 1.0).abs() < 0.02, "energy ratio {}", c.ratio);
-    assert!(
-        c.spurious.abs() < 1e-3 * c.internal,
-        "contact created {} of {}",
-        c.spurious,
-        c.internal
-    );
+    c.assert_contact_holds_and_energy_closes();
 }
 
 /// C = 50 mm, t = 1.5 mm, σ₀ = 250 MPa (perfectly plastic), 5 mm shells, crushed by 45 mm at
@@ -359,17 +374,7 @@ fn a_square_tube_absorbs_the_abramowicz_jones_crushing_energy_and_folds_without_
         c.spurious / c.internal
     );
     assert!((absorbed - p_m).abs() < 0.15 * p_m, "{absorbed} vs {p_m}");
-    let t = case.thickness;
-    assert!(
-        c.penetration > 0.0 && c.penetration < t / 3.0,
-        "penetration {}",
-        c.penetration
-    );
-    assert!((c.ratio - 1.0).abs() < 0.02, "energy ratio {}", c.ratio);
-    assert!(
-        c.spurious.abs() < 1e-3 * c.internal,
-        "contact created {} of {}",
-        c.spurious,
-        c.internal
-    );
+    // 5 mm edges: the cap (2 mm) is above the section's 1.5 mm
+    assert_eq!(c.contact_thickness, case.thickness);
+    c.assert_contact_holds_and_energy_closes();
 }
