@@ -384,10 +384,8 @@ impl PenaltyPass {
                 let work = match out.take() {
                     Some(c) if c.seg != u32::MAX => {
                         let seg = &segs[c.seg as usize];
-                        let v_m = (0..4).fold([0.0; 3], |acc, i| {
-                            add(acc, scale(v[seg.nodes[i]].xyz(), c.weights[i]))
-                        });
-                        0.5 * dot(c.force, sub(v[s.node].xyz(), v_m)) * last_dt
+                        let v_rel = sub(v[s.node].xyz(), point_velocity(v, seg, &c.weights));
+                        0.5 * dot(c.force, v_rel) * last_dt
                     }
                     _ => 0.0,
                 };
@@ -443,10 +441,7 @@ impl PenaltyPass {
                 let m_s = mass[s.node];
                 let m_m: f64 = (0..4).map(|c| pr.weights[c] * mass[seg.nodes[c]]).sum();
                 let k_pair = stiffness(settings.soft, s.k, seg.k, m_s, m_m, dt);
-                let v_m = (0..4).fold([0.0; 3], |acc, c| {
-                    add(acc, scale(v[seg.nodes[c]].xyz(), pr.weights[c]))
-                });
-                let v_rel = sub(v[s.node].xyz(), v_m);
+                let v_rel = sub(v[s.node].xyz(), point_velocity(v, seg, &pr.weights));
                 let v_n = dot(v_rel, e);
                 let f_pen = -k_pair * gap;
                 let fr = &settings.friction;
@@ -516,6 +511,14 @@ impl PenaltyPass {
         }
         step
     }
+}
+
+/// Velocity of the point of `seg` with corner weights `w` [m/s].
+#[inline(always)]
+fn point_velocity<V: NodeVec>(v: &[V], seg: &Segment, w: &[f64; 4]) -> [f64; 3] {
+    (0..4).fold([0.0; 3], |acc, c| {
+        add(acc, scale(v[seg.nodes[c]].xyz(), w[c]))
+    })
 }
 
 /// ½ |f|² / k, the energy of a friction spring holding `f` [J]; zero for k = 0 (released).
