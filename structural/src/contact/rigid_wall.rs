@@ -242,7 +242,7 @@ impl RigidWall {
         };
         let vw_next = add(vw, scale(n, dv_wall));
         let mut total = [0.0; 3];
-        let (mut work, mut dissipated, mut driven) = (0.0, 0.0, 0.0);
+        let (mut work, mut dissipated) = (0.0, 0.0);
         for &(k, v_star, g_star) in &self.active {
             let i = self.nodes[k];
             let m = mass[i];
@@ -269,7 +269,6 @@ impl RigidWall {
             };
             let slip = add(tangential(v_before), tangential(v_after));
             dissipated -= dot(f_t, scale(slip, 0.5 * dt_avg));
-            driven += dot(f_wall, vw) * dt_avg;
             f[i].add_xyz(f_wall);
             total = sub(total, f_wall);
             self.in_contact[k] = true;
@@ -283,7 +282,8 @@ impl RigidWall {
             *v += dv_wall;
         }
         self.energy.input += match self.motion {
-            WallMotion::Velocity(_) => driven,
+            // the force on the structure is −total
+            WallMotion::Velocity(v) => -dot(total, v) * dt_avg,
             WallMotion::Moving { .. } => ke_before - self.kinetic_energy(),
             WallMotion::Fixed => 0.0,
         };
@@ -480,6 +480,42 @@ mod tests {
             wall.origin
         );
         assert!(x[1] == [1.5, 0.5, 5.0]);
+        // energy: the wall gives up ½ M (V² − V_end²), the node gains its work ½ m (v_end² −
+        // v²), and the plastic impact absorbs ½ m M (v − V)² / (m + M) (stonewall)
+        let input = 0.5 * big_m * (vw * vw - vw_end * vw_end);
+        assert!((wall.energy.input - input).abs() < 1e-9 * input);
+        let work = 0.5 * m * (v[0][2] * v[0][2] - vn * vn);
+        assert!(
+            (wall.energy.work - work).abs() < 1e-9 * input,
+            "{}",
+            wall.energy.work
+        );
+        let loss = 0.5 * m * big_m * (vn - vw).powi(2) / (m + big_m);
+        let absorbed = wall.energy.input - wall.energy.work - wall.energy.friction;
+        assert!(
+            (absorbed - loss).abs() < 1e-9 * loss,
+            "{absorbed} vs {loss}"
+        );
+
+        // a wall driven at V picks up a node at rest: its drive puts in m V², half of it is
+        // the node's kinetic energy, half the plastic impact absorbs
+        let speed = 1.5;
+        let mut wall = wall_def(WallMotion::Velocity([0.0, 0.0, speed]));
+        let mut x = vec![[0.5, 0.5, 0.001], [1.5, 0.5, 5.0]];
+        let mut v = vec![[0.0; 3]; 2];
+        run(&mut wall, &mut x, &mut v, &[m, 1.0], [0.0; 3], 1e-4, 100);
+        assert!((v[0][2] - speed).abs() < 1e-12, "{:?}", v[0]);
+        let ke = 0.5 * m * speed * speed;
+        assert!(
+            (wall.energy.input - 2.0 * ke).abs() < 1e-9 * ke,
+            "{}",
+            wall.energy.input
+        );
+        assert!(
+            (wall.energy.work - ke).abs() < 1e-9 * ke,
+            "{}",
+            wall.energy.work
+        );
     }
 
     #[test]
