@@ -287,7 +287,7 @@ pub fn contact_tube(
         let p = &i.passes[0].0;
         (
             p.candidates.len(),
-            p.state.iter().filter(|st| st.active).count(),
+            p.state.iter().flatten().filter(|st| st.active).count(),
         )
     });
     Ok(ContactFigures {

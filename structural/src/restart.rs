@@ -28,7 +28,7 @@ use crate::error::StructuralError;
 use crate::model::Model;
 
 /// Version of the layout written by [`Writer`]; a state of another version is refused.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Size of the header: magic, version, total length [bytes].
 const HEADER: usize = 8 + 4 + 8;
@@ -228,8 +228,11 @@ impl<'a> Reader<'a> {
         if version != FORMAT_VERSION {
             return Err(format_error(
                 "format version".into(),
-                FORMAT_VERSION.to_string(),
-                version.to_string(),
+                format!("{FORMAT_VERSION} (this build)"),
+                format!(
+                    "{version} (written by another build of shipcosim: continue it with that \
+                     build, or start the run again)"
+                ),
             ));
         }
         let total = r.u64()?;

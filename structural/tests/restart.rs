@@ -154,10 +154,11 @@ fn contact_bits(s: &Solver) -> Vec<u64> {
         out.extend([e.stored, e.friction, e.damping, e.work, e.input].map(f64::to_bits));
         out.push(it.max_penetration.to_bits());
         for (pass, _) in &it.passes {
-            for st in &pass.state {
+            for st in pass.state.iter().flatten() {
                 out.extend(st.f_t.map(f64::to_bits));
                 out.push(st.k.to_bits());
                 out.push(u64::from(st.active) + 2 * u64::from(st.stuck));
+                out.push(u64::from(st.seg));
             }
             out.push(pass.resort.sorts);
         }
@@ -278,7 +279,7 @@ fn a_restored_solver_continues_bit_for_bit() {
         "no erosion before the checkpoint"
     );
     for it in &c.interfaces {
-        let springs = it.passes.iter().flat_map(|(p, _)| &p.state);
+        let springs = it.passes.iter().flat_map(|(p, _)| p.state.iter().flatten());
         let loaded = springs.filter(|st| st.active && st.f_t != [0.0; 3]).count();
         assert!(loaded > 0, "interface {}: no friction spring loaded", it.id);
     }
@@ -448,7 +449,11 @@ fn bad_and_foreign_states_are_refused_with_what_did_not_match() {
     let mut bad = saved.clone();
     bad[8] = 9;
     let e = refusal(&m, &bad);
-    assert!(e.contains("format version: expected 1, found 9"), "{e}");
+    let expected = format!(
+        "format version: expected {} (this build), found 9 (written by another build",
+        structural::restart::FORMAT_VERSION
+    );
+    assert!(e.contains(&expected), "{e}");
     for at in [40, n / 2, n - 20] {
         let mut bad = saved.clone();
         bad[at] ^= 0x01;

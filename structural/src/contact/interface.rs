@@ -220,7 +220,8 @@ impl Interface {
 /// Share of the central-difference stability budget ω²Δt² ≤ 4 that one contact spring may take
 /// on one node ([`Contacts::spring_budget`]). The elements already fill (TSSFAC · 2)² = 3.24 of
 /// it (TSSFAC = 0.9), leaving 0.76; a node can carry two springs at once (as a slave node and as
-/// a corner of a segment another node presses on), so each gets half.
+/// a corner of a segment another node presses on, or as a slave node squeezed between two
+/// surfaces), so each gets half.
 pub const SPRING_BUDGET: f64 = 0.38;
 
 /// Totals over all interfaces and walls [J], for the glstat record.

@@ -13,14 +13,28 @@
 //! share split equally over the four corners, so the forces on the segment's nodes sum to the
 //! reaction and their moment about q vanishes to first order.
 //!
+//! Springs. Of the segments a slave node penetrates, it takes the one whose spring would hold
+//! the most energy, ½ k g² (the deepest, when the stiffnesses are equal), so that the penalty
+//! energy stays continuous when the node passes from a segment to a stiffer neighbour; a
+//! choice by depth alone would switch at the shared edge with the penetration unchanged and
+//! create ½ (k_B − k_A) g². A node can also be squeezed between two surfaces (in a fold of
+//! a crushed bow, a stiffener pressed between two plates): then the most energetic of the
+//! segments that share no corner with the first gives it a second spring. With one spring
+//! the node would switch sides step by step, its force jumping from +k g to −k g, and each
+//! switch would put energy into the structure (on the paper mesh's C2-56 this was most of
+//! the contact's energy error); with both it sits between them.
+//!
 //! Normal force: f_n = −k g for g < 0, plus optional viscous damping −c v_n with
 //! c = (VDC/100) · 2 √(k m_eff), m_eff = m_s m_m /(m_s + m_m) (a fraction of the critical
 //! damping of the contact spring; LS-DYNA `*CONTACT` VDC), never pulling: N = max(f_n − c v_n, 0).
 //!
 //! Friction: an elastic–slip spring per pair (the stick/slip state). The trial tangential
-//! force f* = P f_t^{n−1} − k v_t Δt (P: projection on the current tangent plane) sticks if
+//! force f* = P f_t^{n−1} − k v_t Δt^{n−½} (P: projection on the current tangent plane; v_t
+//! Δt^{n−½} the relative motion of the step behind) sticks if
 //! |f*| ≤ μ N and slips back onto the cone f_t = μ N f*/|f*| otherwise; the slip dissipates
-//! μ N (|f*| − μ N)/k (the return of the spring). μ from [`Friction::mu`] of |v_t|.
+//! μ N (|f*| − μ N)/k (the return of the spring). μ from [`Friction::mu`] of |v_t|. A spring
+//! whose pair stiffness changes (its node moved on to a segment of another stiffness) is
+//! scaled by √(k_new/k_old), which keeps its energy |f_t|²/2k.
 //!
 //! Stiffness ([`stiffness`]): LS-DYNA's two choices (Theory Manual, "Contact-Impact Algorithm",
 //! penalty method; dynasupport "SOFT option"):
@@ -203,7 +217,7 @@ pub struct Slave {
     pub shells: Vec<usize>,
 }
 
-/// Contact state of one slave node: the friction spring and the stick/slip flag.
+/// Contact state of one spring of a slave node: the friction spring and the stick/slip flag.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PairState {
     /// Tangential (friction spring) force on the slave node [N].
@@ -214,6 +228,8 @@ pub struct PairState {
     pub stuck: bool,
     /// Pair stiffness at the last step [N/m].
     pub k: f64,
+    /// Segment of the pair at the last step (index in the pass).
+    pub seg: u32,
 }
 
 /// Result of one pass over one step.
@@ -271,7 +287,7 @@ pub struct PenaltyPass {
     /// Single-surface mode: a node never contacts a segment it is a corner of.
     pub exclude_own: bool,
     /// Per slave: contact state.
-    pub state: Vec<PairState>,
+    pub state: Vec<[PairState; 2]>,
     /// Re-sort schedule of the search.
     pub resort: Resort,
     /// Candidate segments of each slave (from the last sort).
@@ -283,7 +299,7 @@ pub struct PenaltyPass {
     /// Scratch: current tight boxes of the segments.
     boxes: Vec<Aabb>,
     /// This step's contact of each slave (kept for the next step's work).
-    contacts: Vec<Option<Contact>>,
+    contacts: Vec<[Option<Contact>; 2]>,
     /// Δt^{n+½} of the last step [s]: the step over which `contacts` do their work.
     last_dt: f64,
 }
@@ -309,7 +325,7 @@ impl PenaltyPass {
         nodes.dedup();
         let n = slaves.len();
         PenaltyPass {
-            state: vec![PairState::default(); n],
+            state: vec![[PairState::default(); 2]; n],
             slaves,
             segments,
             exclude_own,
@@ -318,7 +334,7 @@ impl PenaltyPass {
             nodes,
             reach: max_s + max_m,
             boxes: Vec::new(),
-            contacts: vec![None; n],
+            contacts: vec![[None; 2]; n],
             last_dt: 0.0,
         }
     }
@@ -383,135 +399,275 @@ impl PenaltyPass {
             .for_each(|((out, st), (k, s))| {
                 // work over the last step, x^{n−1} → xⁿ = x^{n−1} + v^{n−½} Δt^{n−½}, by the
                 // trapezoidal rule of the central-difference balance: ½ (f^{n−1} + fⁿ)·Δx
-                let work = match out.take() {
-                    Some(c) if c.seg != u32::MAX => {
+                let mut work = 0.0;
+                for c in out.iter_mut().filter_map(Option::take) {
+                    if c.seg != u32::MAX {
                         let seg = &segs[c.seg as usize];
                         let v_rel = sub(v[s.node].xyz(), point_velocity(v, seg, &c.weights));
-                        0.5 * dot(c.force, v_rel) * last_dt
+                        work += 0.5 * dot(c.force, v_rel) * last_dt;
                     }
-                    _ => 0.0,
-                };
+                }
                 let alive = s.shells.is_empty() || s.shells.iter().any(|&e| shell_alive[e]);
                 let p = x[s.node];
-                let mut best: Option<(f64, u32, Projection)> = None;
+                let m_s = mass[s.node];
+                let mut hits = Hits::default();
                 if alive {
                     for &j in cands.of(k) {
                         let seg = &segs[j as usize];
                         if !shell_alive[seg.shell] {
                             continue;
                         }
-                        let reach = s.half_t + seg.half_t;
                         if box_distance_sq(&boxes[j as usize], p) > s.half_t * s.half_t {
                             continue;
                         }
                         let corners = seg.nodes.map(|n| x[n]);
                         let pr = project(p, &corners, seg.is_triangle());
-                        let gap = pr.dist - reach;
-                        if gap < 0.0 && best.is_none_or(|b| gap < b.0) {
-                            best = Some((gap, j, pr));
+                        let gap = pr.dist - (s.half_t + seg.half_t);
+                        if gap < 0.0 {
+                            let m_m = (0..4).map(|c| pr.weights[c] * mass[seg.nodes[c]]).sum();
+                            let k_pair = stiffness(settings.soft, s.k, seg.k, m_s, m_m, dt);
+                            hits.push(Hit {
+                                energy: k_pair * gap * gap,
+                                gap,
+                                seg: j,
+                                pr,
+                                k: k_pair,
+                                m_m,
+                            });
                         }
                     }
                 }
-                let Some((gap, j, pr)) = best else {
-                    // separation releases the friction spring's energy as dissipation
-                    let released = if st.active {
-                        spring_energy(st.f_t, st.k)
-                    } else {
-                        0.0
-                    };
-                    *st = PairState::default();
-                    if released > 0.0 || work != 0.0 {
-                        *out = Some(Contact {
-                            force: [0.0; 3],
-                            seg: u32::MAX,
-                            weights: [0.0; 4],
-                            stored: 0.0,
-                            friction: released,
-                            damping: 0.0,
-                            work,
-                            penetration: 0.0,
-                        });
-                    }
-                    return;
-                };
-                let seg = &segs[j as usize];
-                let e = if pr.dist > 0.0 {
-                    scale(sub(p, pr.point), 1.0 / pr.dist)
-                } else {
-                    segment_normal(&seg.nodes.map(|n| x[n]))
-                };
-                let m_s = mass[s.node];
-                let m_m: f64 = (0..4).map(|c| pr.weights[c] * mass[seg.nodes[c]]).sum();
-                let k_pair = stiffness(settings.soft, s.k, seg.k, m_s, m_m, dt);
-                let v_rel = sub(v[s.node].xyz(), point_velocity(v, seg, &pr.weights));
-                let v_n = dot(v_rel, e);
-                let f_pen = -k_pair * gap;
-                let fr = &settings.friction;
-                let mut f_n = f_pen;
-                let mut damping = 0.0;
-                if fr.vdc > 0.0 && m_s > 0.0 && m_m > 0.0 {
-                    let m_eff = m_s * m_m / (m_s + m_m);
-                    let c = fr.vdc / 100.0 * 2.0 * (k_pair * m_eff).sqrt();
-                    f_n = (f_pen - c * v_n).max(0.0);
-                    damping = -(f_n - f_pen) * v_n * dt;
-                }
-                let mut f_t = [0.0; 3];
-                let mut friction = 0.0;
-                let mut stuck = false;
-                if fr.fs > 0.0 || fr.fd > 0.0 {
-                    let v_t = sub(v_rel, scale(e, v_n));
-                    let old = sub(st.f_t, scale(e, dot(st.f_t, e)));
-                    let trial = sub(old, scale(v_t, k_pair * dt));
-                    let limit = fr.mu(norm(v_t)) * f_n;
-                    let size = norm(trial);
-                    if size <= limit {
-                        f_t = trial;
-                        stuck = true;
-                    } else if size > 0.0 {
-                        f_t = scale(trial, limit / size);
-                        friction = limit * (size - limit) / k_pair;
+                let [first, second] = hits.pair(segs);
+                // each spring keeps the friction state of its segment; a node sliding on to
+                // another segment takes its spring along (slot by slot)
+                let old = *st;
+                let swapped = first.is_some_and(|h| old[1].active && old[1].seg == h.seg)
+                    || second.is_some_and(|h| old[0].active && old[0].seg == h.seg);
+                let from = if swapped { [old[1], old[0]] } else { old };
+                // a spring no new contact takes over releases its energy as dissipation
+                let mut released = 0.0;
+                for (slot, hit) in [first, second].iter().enumerate() {
+                    if hit.is_none() && from[slot].active {
+                        released += spring_energy(from[slot].f_t, from[slot].k);
                     }
                 }
-                *st = PairState {
-                    f_t,
-                    active: true,
-                    stuck,
-                    k: k_pair,
+                let ctx = PairContext {
+                    x,
+                    v,
+                    mass,
+                    segs,
+                    settings,
+                    last_dt,
+                    dt,
                 };
-                let force = add(scale(e, f_n), f_t);
-                *out = Some(Contact {
-                    force,
-                    seg: j,
-                    weights: pr.weights,
-                    stored: 0.5 * k_pair * gap * gap + spring_energy(f_t, k_pair),
-                    friction,
-                    damping,
-                    work: work + 0.5 * dot(force, v_rel) * last_dt,
-                    penetration: -gap,
-                });
+                for (slot, hit) in [first, second].into_iter().enumerate() {
+                    st[slot] = PairState::default();
+                    if let Some(h) = hit {
+                        let (c, state) = ctx.respond(s, &h, from[slot]);
+                        out[slot] = Some(c);
+                        st[slot] = state;
+                    }
+                }
+                if released > 0.0 || work != 0.0 {
+                    match out.iter_mut().flatten().next() {
+                        Some(c) => {
+                            c.friction += released;
+                            c.work += work;
+                        }
+                        None => {
+                            out[0] = Some(Contact {
+                                force: [0.0; 3],
+                                seg: u32::MAX,
+                                weights: [0.0; 4],
+                                stored: 0.0,
+                                friction: released,
+                                damping: 0.0,
+                                work,
+                                penetration: 0.0,
+                            })
+                        }
+                    }
+                }
             });
         let mut step = PassStep::default();
-        for (k, c) in self.contacts.iter().enumerate() {
-            let Some(c) = c else { continue };
-            step.friction += c.friction;
-            step.work += c.work;
-            if c.seg == u32::MAX {
-                continue;
-            }
-            let seg = &self.segments[c.seg as usize];
-            f[self.slaves[k].node].add_xyz(c.force);
-            for corner in 0..4 {
-                if c.weights[corner] != 0.0 {
-                    f[seg.nodes[corner]].add_xyz(scale(c.force, -c.weights[corner]));
+        for (k, slots) in self.contacts.iter().enumerate() {
+            for c in slots.iter().flatten() {
+                step.friction += c.friction;
+                step.work += c.work;
+                if c.seg == u32::MAX {
+                    continue;
                 }
+                let seg = &self.segments[c.seg as usize];
+                f[self.slaves[k].node].add_xyz(c.force);
+                for corner in 0..4 {
+                    if c.weights[corner] != 0.0 {
+                        f[seg.nodes[corner]].add_xyz(scale(c.force, -c.weights[corner]));
+                    }
+                }
+                step.force = add(step.force, c.force);
+                step.stored += c.stored;
+                step.damping += c.damping;
+                step.active += 1;
+                step.max_penetration = step.max_penetration.max(c.penetration);
             }
-            step.force = add(step.force, c.force);
-            step.stored += c.stored;
-            step.damping += c.damping;
-            step.active += 1;
-            step.max_penetration = step.max_penetration.max(c.penetration);
         }
         step
+    }
+}
+
+/// A segment a slave node penetrates.
+#[derive(Debug, Clone, Copy)]
+struct Hit {
+    /// k g², twice the spring's energy [J].
+    energy: f64,
+    /// Gap g < 0 [m].
+    gap: f64,
+    /// Segment index in the pass.
+    seg: u32,
+    /// Closest point.
+    pr: Projection,
+    /// Pair stiffness [N/m].
+    k: f64,
+    /// Mass of the segment's contact point [kg].
+    m_m: f64,
+}
+
+/// The segments a slave node penetrates, the most energetic [`HITS`] of them.
+#[derive(Debug, Default)]
+struct Hits {
+    list: [Option<Hit>; HITS],
+}
+
+/// How many penetrated segments a slave node keeps while it looks for its pair of springs:
+/// within the contact distance of a node lie the segments around one corner of a surface
+/// (four to six) and those of a second surface pressed on it.
+const HITS: usize = 8;
+
+impl Hits {
+    /// Adds `h`; when full, it replaces the least energetic hit if it holds more.
+    #[inline(always)]
+    fn push(&mut self, h: Hit) {
+        let energy = |slot: &Option<Hit>| slot.map_or(f64::NEG_INFINITY, |o| o.energy);
+        let weakest = self
+            .list
+            .iter_mut()
+            .min_by(|a, b| energy(a).total_cmp(&energy(b)))
+            .expect("HITS > 0");
+        if energy(weakest) < h.energy {
+            *weakest = Some(h);
+        }
+    }
+
+    /// The node's springs (see the module doc): the hit whose spring holds the most energy,
+    /// and the most energetic of those that share no corner with it, which belong to another
+    /// surface pressing on the node from elsewhere.
+    #[inline(always)]
+    fn pair(&self, segs: &[Segment]) -> [Option<Hit>; 2] {
+        let best = |skip: &dyn Fn(&Hit) -> bool| {
+            self.list.iter().flatten().filter(|h| !skip(h)).fold(
+                None,
+                |b: Option<Hit>, h| match b {
+                    Some(b) if b.energy >= h.energy => Some(b),
+                    _ => Some(*h),
+                },
+            )
+        };
+        let Some(first) = best(&|_| false) else {
+            return [None, None];
+        };
+        let corners = segs[first.seg as usize].nodes;
+        let second = best(&|h| {
+            segs[h.seg as usize]
+                .nodes
+                .iter()
+                .any(|n| corners.contains(n))
+        });
+        [Some(first), second]
+    }
+}
+
+/// What the force of one spring needs besides the slave and its hit.
+struct PairContext<'a, V> {
+    x: &'a [[f64; 3]],
+    v: &'a [V],
+    mass: &'a [f64],
+    segs: &'a [Segment],
+    settings: &'a PenaltySettings,
+    /// Δt^{n−½}: the step behind, over which the relative motion happened [s].
+    last_dt: f64,
+    /// Δt^{n+½} [s] (damping dissipation).
+    dt: f64,
+}
+
+impl<V: NodeVec> PairContext<'_, V> {
+    /// The normal and friction force of slave `s` on hit `h`, from the friction spring
+    /// state `from` (the one this spring continues), and the new state.
+    #[inline(always)]
+    fn respond(&self, s: &Slave, h: &Hit, from: PairState) -> (Contact, PairState) {
+        let seg = &self.segs[h.seg as usize];
+        let (pr, gap, k_pair, m_m) = (&h.pr, h.gap, h.k, h.m_m);
+        let p = self.x[s.node];
+        let e = if pr.dist > 0.0 {
+            scale(sub(p, pr.point), 1.0 / pr.dist)
+        } else {
+            segment_normal(&seg.nodes.map(|n| self.x[n]))
+        };
+        let m_s = self.mass[s.node];
+        let v_rel = sub(
+            self.v[s.node].xyz(),
+            point_velocity(self.v, seg, &pr.weights),
+        );
+        let v_n = dot(v_rel, e);
+        let f_pen = -k_pair * gap;
+        let fr = &self.settings.friction;
+        let mut f_n = f_pen;
+        let mut damping = 0.0;
+        if fr.vdc > 0.0 && m_s > 0.0 && m_m > 0.0 {
+            let m_eff = m_s * m_m / (m_s + m_m);
+            let c = fr.vdc / 100.0 * 2.0 * (k_pair * m_eff).sqrt();
+            f_n = (f_pen - c * v_n).max(0.0);
+            damping = -(f_n - f_pen) * v_n * self.dt;
+        }
+        let mut f_t = [0.0; 3];
+        let mut friction = 0.0;
+        let mut stuck = false;
+        if fr.fs > 0.0 || fr.fd > 0.0 {
+            let v_t = sub(v_rel, scale(e, v_n));
+            let mut old = sub(from.f_t, scale(e, dot(from.f_t, e)));
+            if from.active && from.k > 0.0 && from.k != k_pair {
+                // a new pair stiffness keeps the spring's energy |f|²/2k
+                old = scale(old, (k_pair / from.k).sqrt());
+            }
+            let trial = sub(old, scale(v_t, k_pair * self.last_dt));
+            let limit = fr.mu(norm(v_t)) * f_n;
+            let size = norm(trial);
+            if size <= limit {
+                f_t = trial;
+                stuck = true;
+            } else if size > 0.0 {
+                f_t = scale(trial, limit / size);
+                friction = limit * (size - limit) / k_pair;
+            }
+        }
+        let force = add(scale(e, f_n), f_t);
+        let contact = Contact {
+            force,
+            seg: h.seg,
+            weights: pr.weights,
+            stored: 0.5 * k_pair * gap * gap + spring_energy(f_t, k_pair),
+            friction,
+            damping,
+            work: 0.5 * dot(force, v_rel) * self.last_dt,
+            penetration: -gap,
+        };
+        let state = PairState {
+            f_t,
+            active: true,
+            stuck,
+            k: k_pair,
+            seg: h.seg,
+        };
+        (contact, state)
     }
 }
 
@@ -566,13 +722,14 @@ impl Restart for PenaltyPass {
     fn save(&self, w: &mut Writer) {
         w.usize(self.slaves.len());
         w.usize(self.segments.len());
-        for st in &self.state {
+        for st in self.state.iter().flatten() {
             w.f64s(&st.f_t);
             w.bool(st.active);
             w.bool(st.stuck);
             w.f64(st.k);
+            w.u32(st.seg);
         }
-        for c in &self.contacts {
+        for c in self.contacts.iter().flatten() {
             match c {
                 None => w.bool(false),
                 Some(c) => {
@@ -590,13 +747,21 @@ impl Restart for PenaltyPass {
         let (n, m) = (self.slaves.len(), self.segments.len());
         r.count("slave nodes of a contact pass", n)?;
         r.count("segments of a contact pass", m)?;
-        for st in &mut self.state {
+        for st in self.state.iter_mut().flatten() {
             r.f64s(&mut st.f_t)?;
             st.active = r.bool()?;
             st.stuck = r.bool()?;
             st.k = r.f64()?;
+            st.seg = r.u32()?;
+            if st.active && st.seg as usize >= m {
+                return Err(StructuralError::RestartFormat {
+                    what: "contact spring segment".into(),
+                    expected: format!("< {m}"),
+                    found: st.seg.to_string(),
+                });
+            }
         }
-        for c in &mut self.contacts {
+        for c in self.contacts.iter_mut().flatten() {
             *c = if r.bool()? {
                 Some(Contact::restore(r, m)?)
             } else {
@@ -824,8 +989,9 @@ mod tests {
             pass.apply(&x, &v, &[1.0; 5], &mut f, dt, &[true], &settings);
             x[4][0] += v[4][0] * dt;
         }
-        assert!(pass.state[0].stuck);
-        let du = 10.0 * 1e-3 * dt;
+        assert!(pass.state[0][0].stuck);
+        // the spring stretches by the relative motion of the step behind each call: nine
+        let du = 9.0 * 1e-3 * dt;
         assert!((f[4][0] + k * du).abs() < 1e-12, "{:?}", f[4]);
         // fast drag: 1 m/s builds 1 N per step: slides after 15 steps at exactly μ N
         let v = {
@@ -840,7 +1006,7 @@ mod tests {
                 .apply(&x, &v, &[1.0; 5], &mut f, dt, &[true], &settings)
                 .friction;
         }
-        assert!(!pass.state[0].stuck);
+        assert!(!pass.state[0][0].stuck);
         assert!((f[4][0] + mu * n_force).abs() < 1e-9, "{:?}", f[4]);
         assert!((f[4][2] - n_force).abs() < 1e-9);
         // dissipation: μ N per unit slip; the slip is the drag minus the spring's stretch
@@ -955,6 +1121,147 @@ mod tests {
         assert!((stored0 - 0.125).abs() < 1e-12, "{stored0}");
         assert!((work - 0.125).abs() < 1e-3 * 0.125, "work {work}");
         assert!((ke + stored + friction - 0.125).abs() < 1e-3 * 0.125);
+    }
+
+    /// Segments A (x ∈ [0, 1]) and B (x ∈ [1, 2]) side by side in z = 0, B three times as
+    /// stiff as A, half thickness 10 mm each, and a slave node (6) dragged at 1 m/s along x from
+    /// A's middle to B's, held at 5 mm penetration. Returns the energy the pass created:
+    /// stored at the end − stored at the first call + friction + work of its forces.
+    fn drag_across(friction: Friction) -> f64 {
+        let (k_a, half_t) = (1.0e4, 0.01);
+        let seg = |nodes, shell, k| Segment {
+            nodes,
+            shell,
+            half_t,
+            k,
+        };
+        let slave = Slave {
+            node: 6,
+            half_t,
+            k: f64::INFINITY,
+            shells: vec![],
+        };
+        let segments = vec![seg([0, 1, 2, 3], 0, k_a), seg([1, 4, 5, 2], 1, 3.0 * k_a)];
+        let mut pass = PenaltyPass::new(vec![slave], segments, false, 0.05);
+        let settings = PenaltySettings {
+            soft: Soft::Material,
+            friction,
+        };
+        let mut x = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [2.0, 1.0, 0.0],
+            [0.5, 0.5, 0.015],
+        ];
+        let mut v = vec![[0.0; 3]; 7];
+        v[6] = [1.0, 0.0, 0.0];
+        let dt = 1e-4;
+        let (mut first, mut stored, mut booked) = (None, 0.0, 0.0);
+        for _ in 0..10_000 {
+            let mut f = vec![[0.0; 3]; 7];
+            let s = pass.apply(&x, &v, &[1.0; 7], &mut f, dt, &[true, true], &settings);
+            first.get_or_insert(s.stored);
+            stored = s.stored;
+            booked += s.friction + s.work;
+            x[6][0] += v[6][0] * dt;
+        }
+        stored - first.unwrap() + booked
+    }
+
+    #[test]
+    fn a_node_passing_onto_a_stiffer_segment_creates_no_energy() {
+        // taking the deepest segment would switch at the shared edge with the penetration
+        // unchanged and no work done, jumping from ½ k_A δ² = 0.125 J to ½ k_B δ² = 0.375 J;
+        // the segment with the most spring energy keeps the penalty potential continuous, and
+        // B's spring pushes the node back towards A (the work that pays for the difference)
+        let jump = 0.5 * 2.0e4 * 0.005f64.powi(2);
+        let created = drag_across(Friction::NONE);
+        assert!(created.abs() < 1e-2 * jump, "created {created} J");
+        // with friction the slip spring keeps its energy when the pair stiffness changes
+        let created = drag_across(Friction::coulomb(0.3));
+        assert!(
+            created.abs() < 1e-2 * jump,
+            "created {created} J with friction"
+        );
+    }
+
+    /// A node of mass 0.01 kg squeezed between two unit squares of stiffness `k`: A in z = 0,
+    /// B above it coming down at 0.5 m/s from z = 0.045 for 20 ms (to 0.035) and held there
+    /// for 20 ms; contact half thickness 10 mm on all, so the node (at rest at z = 0.02)
+    /// touches A at once and B after 10 ms. Returns (energy created: stored + friction +
+    /// work of the contact forces, the node's mean height over the last 10 ms, the springs
+    /// holding it at the end).
+    fn squeeze(k: f64) -> (f64, f64, usize) {
+        let half_t = 0.01;
+        let seg = |nodes, shell| Segment {
+            nodes,
+            shell,
+            half_t,
+            k,
+        };
+        let slave = Slave {
+            node: 8,
+            half_t,
+            k: f64::INFINITY,
+            shells: vec![],
+        };
+        let segments = vec![seg([0, 1, 2, 3], 0), seg([4, 5, 6, 7], 1)];
+        let mut pass = PenaltyPass::new(vec![slave], segments, false, 0.05);
+        let settings = PenaltySettings {
+            soft: Soft::Material,
+            friction: Friction::NONE,
+        };
+        let square = |z: f64| [[0.0, 0.0, z], [1.0, 0.0, z], [1.0, 1.0, z], [0.0, 1.0, z]];
+        let mut x: Vec<[f64; 3]> = square(0.0).into_iter().chain(square(0.045)).collect();
+        x.push([0.4, 0.6, 0.02]);
+        let (m, dt) = (0.01, 2e-5);
+        let mut mass = [1.0; 9];
+        mass[8] = m;
+        let mut v = vec![[0.0; 3]; 9];
+        let (mut booked, mut stored, mut springs, mut z_sum) = (0.0, 0.0, 0, 0.0);
+        for n in 0..2000 {
+            let mut f = vec![[0.0; 3]; 9];
+            let s = pass.apply(&x, &v, &mass, &mut f, dt, &[true, true], &settings);
+            booked += s.friction + s.work;
+            stored = s.stored;
+            springs = s.active;
+            if n >= 1500 {
+                z_sum += x[8][2];
+            }
+            for i in 0..3 {
+                v[8][i] += f[8][i] * dt / m;
+            }
+            // B's velocity over the next step (the pass takes v as that of the step behind)
+            for c in v.iter_mut().take(8).skip(4) {
+                c[2] = if n < 999 { -0.5 } else { 0.0 };
+            }
+            for (xi, vi) in x.iter_mut().zip(&v) {
+                for i in 0..3 {
+                    xi[i] += vi[i] * dt;
+                }
+            }
+        }
+        (stored + booked, z_sum / 500.0, springs)
+    }
+
+    #[test]
+    fn a_node_squeezed_between_two_surfaces_is_held_by_both_and_creates_no_energy() {
+        // both springs hold the node: it oscillates about the middle, z = 0.0175, where each
+        // is compressed by 2.5 mm, and the work of the upper square pays for the springs and
+        // the node's motion (one spring at a time would switch sides with the force jumping
+        // from +k δ to −k δ, and create energy at each switch)
+        let k = 1.0e4;
+        let (created, z_mean, springs) = squeeze(k);
+        let held = 2.0 * 0.5 * k * 0.0025f64.powi(2);
+        assert_eq!(springs, 2);
+        assert!((z_mean - 0.0175).abs() < 1e-4, "mean height {z_mean}");
+        assert!(
+            created.abs() < 1e-3 * held,
+            "created {created} J of {held} J"
+        );
     }
 
     #[test]
