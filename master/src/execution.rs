@@ -19,12 +19,16 @@ use crate::slave::Slave;
 use crate::system::SystemStructure;
 
 /// What a finished run did.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RunSummary {
     pub steps: u64,
     pub end_time: f64,
     /// Wall time of the run [s], including the sessions before a resume.
     pub wall_seconds: f64,
+    /// Why the last checkpoint that failed could not be written (a full disk, say), if one
+    /// failed. The run went on without it: the checkpoint file before it is intact, and the
+    /// results are complete.
+    pub checkpoint_failure: Option<String>,
 }
 
 pub struct Execution<'a> {
@@ -120,6 +124,7 @@ impl<'a> Execution<'a> {
         };
         let elapsed = || wall_before + wall.elapsed().as_secs_f64();
         let mut last_checkpoint = Instant::now();
+        let mut checkpoint_failure = None;
         let mut steps = clock.steps();
         for k in first..clock.steps() {
             if let Err(e) = self.algorithm.step(k, &mut self.slaves) {
@@ -149,19 +154,20 @@ impl<'a> Execution<'a> {
                 && last_checkpoint.elapsed().as_secs_f64() >= policy.every
                 && k + 1 < clock.steps()
             {
+                // hours of simulation are worth more than one checkpoint: go on without it
                 if let Err(e) = self.checkpoint(k + 1, t, elapsed()) {
-                    return Err(self.stop(t, e));
+                    checkpoint_failure = Some(format!("at t = {t} s: {e}"));
                 }
                 last_checkpoint = Instant::now();
             }
         }
         let end = clock.time(steps);
-        let mut first_error = None;
         if self.checkpointing.is_some()
             && let Err(e) = self.checkpoint(steps, end, elapsed())
         {
-            first_error = Some(e);
+            checkpoint_failure = Some(format!("at the end, t = {end} s: {e}"));
         }
+        let mut first_error = None;
         for s in &mut self.slaves {
             if let Err(e) = s.terminate() {
                 first_error.get_or_insert(e);
@@ -178,6 +184,7 @@ impl<'a> Execution<'a> {
                 steps,
                 end_time: end,
                 wall_seconds: elapsed(),
+                checkpoint_failure,
             }),
         }
     }
@@ -346,6 +353,31 @@ mod tests {
         let summary = second.run().unwrap();
         assert_eq!((summary.steps, summary.end_time), (7, 0.007));
         assert_eq!(ends(&mut second), ends(&mut whole));
+    }
+
+    /// A checkpoint that cannot be written (its folder is missing) does not end the run: it
+    /// runs to its stop time with the results of an uninterrupted run and says why.
+    #[test]
+    fn a_run_whose_checkpoint_cannot_be_written_goes_on_and_says_why() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("gone").join("run.checkpoint");
+        let mut whole = integrators(0.007);
+        whole.run().unwrap();
+        let mut run = integrators(0.007);
+        run.checkpoint_to(Checkpointing {
+            path: path.clone(),
+            tag: "integrators".into(),
+            every: 0.0,
+        });
+        let summary = run.run().unwrap();
+        assert_eq!((summary.steps, summary.end_time), (7, 0.007));
+        assert_eq!(ends(&mut run), ends(&mut whole));
+        let why = summary.checkpoint_failure.expect("a checkpoint failure");
+        assert!(
+            why.starts_with("at the end, t = 0.007 s") && why.contains("gone"),
+            "{why}"
+        );
+        assert!(!path.exists());
     }
 
     /// Stops the run after `at` steps.

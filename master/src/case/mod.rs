@@ -238,7 +238,8 @@ pub fn run(
         }
         execution.run()?
     };
-    let summary = report::Summary::new(case, options, &built, &observer, run.wall_seconds)?;
+    let mut summary = report::Summary::new(case, options, &built, &observer, run.wall_seconds)?;
+    summary.checkpoint_failure = run.checkpoint_failure;
     report::write(&options.out, case, &summary, &observer)?;
     Ok(summary)
 }

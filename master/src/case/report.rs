@@ -48,6 +48,9 @@ pub struct Summary {
     /// Share of the wall time outside the FE solver and the VTK output: the master, the hydro
     /// FMU and the data exchange [-] (target < 1 %).
     pub coupling_overhead: f64,
+    /// Why the last checkpoint that failed could not be written; the run went on without it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub checkpoint_failure: Option<String>,
     /// Contact start and end [s] (force above 1 kN); end is `None` if still in contact.
     pub contact_start: Option<f64>,
     pub contact_end: Option<f64>,
@@ -233,6 +236,7 @@ impl Summary {
             fe_wall_time,
             output_wall_time,
             coupling_overhead: (1.0 - (fe_wall_time + output_wall_time) / wall_time).max(0.0),
+            checkpoint_failure: None,
             contact_start: start.map(|k| s[k].t),
             contact_end: end.map(|k| s[k].t),
             loading_end: start.map(|_| s[k_load].t),

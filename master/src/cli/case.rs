@@ -113,6 +113,9 @@ pub fn execute(args: CaseArgs) -> Result<(), CliError> {
             Ok(summary) => {
                 println!("{}", summary.table());
                 println!("results in {}", out.display());
+                if let Some(why) = &summary.checkpoint_failure {
+                    eprintln!("warning: a checkpoint could not be written {why}");
+                }
             }
             // Ctrl-C stops `all` too.
             Err(e @ master::Error::Interrupted { .. }) => return Err(e.into()),

@@ -127,5 +127,8 @@ pub fn execute(args: RunArgs) -> Result<(), CliError> {
         summary.end_time,
         csv_path.display()
     );
+    if let Some(why) = &summary.checkpoint_failure {
+        eprintln!("warning: a checkpoint could not be written {why}");
+    }
     Ok(())
 }
