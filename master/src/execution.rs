@@ -18,6 +18,18 @@ use crate::observer::Observer;
 use crate::slave::Slave;
 use crate::system::SystemStructure;
 
+/// A checkpoint taken and not yet written, with its file (none when not checkpointing).
+struct PendingCheckpoint(Option<(Checkpoint, PathBuf)>);
+
+impl PendingCheckpoint {
+    fn write(self) -> Result<(), Error> {
+        match self.0 {
+            Some((c, path)) => c.write(&path),
+            None => Ok(()),
+        }
+    }
+}
+
 /// What a finished run did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSummary {
@@ -141,7 +153,7 @@ impl<'a> Execution<'a> {
                 break;
             }
             if self.interruptible && crate::interrupt::requested() {
-                let e = match self.checkpoint(k + 1, t, elapsed()) {
+                let e = match self.checkpoint(k + 1, t, elapsed()).and_then(|w| w.write()) {
                     Ok(()) => Error::Interrupted {
                         time: t,
                         checkpoint: self.checkpointing.as_ref().map(|p| p.path.clone()),
@@ -154,20 +166,28 @@ impl<'a> Execution<'a> {
                 && last_checkpoint.elapsed().as_secs_f64() >= policy.every
                 && k + 1 < clock.steps()
             {
-                // hours of simulation are worth more than one checkpoint: go on without it
-                if let Err(e) = self.checkpoint(k + 1, t, elapsed()) {
-                    checkpoint_failure = Some(format!("at t = {t} s: {e}"));
+                match self.checkpoint(k + 1, t, elapsed()) {
+                    // hours of simulation are worth more than one checkpoint file: go on
+                    Ok(w) => {
+                        if let Err(e) = w.write() {
+                            checkpoint_failure = Some(format!("at t = {t} s: {e}"));
+                        }
+                    }
+                    Err(e) => return Err(self.stop(t, e)),
                 }
                 last_checkpoint = Instant::now();
             }
         }
         let end = clock.time(steps);
-        if self.checkpointing.is_some()
-            && let Err(e) = self.checkpoint(steps, end, elapsed())
-        {
-            checkpoint_failure = Some(format!("at the end, t = {end} s: {e}"));
-        }
         let mut first_error = None;
+        match self.checkpoint(steps, end, elapsed()) {
+            Ok(w) => {
+                if let Err(e) = w.write() {
+                    checkpoint_failure = Some(format!("at the end, t = {end} s: {e}"));
+                }
+            }
+            Err(e) => first_error = Some(e),
+        }
         for s in &mut self.slaves {
             if let Err(e) = s.terminate() {
                 first_error.get_or_insert(e);
@@ -189,10 +209,17 @@ impl<'a> Execution<'a> {
         }
     }
 
-    /// Writes the state after `steps` steps at time `t` to the checkpoint file.
-    fn checkpoint(&mut self, steps: u64, t: f64, wall_seconds: f64) -> Result<(), Error> {
+    /// The state after `steps` steps at time `t`, to be written to the checkpoint file (nothing
+    /// when not checkpointing). A slave or observer that cannot give its state is an error of
+    /// the run; a file that cannot be written is the caller's to judge.
+    fn checkpoint(
+        &mut self,
+        steps: u64,
+        t: f64,
+        wall_seconds: f64,
+    ) -> Result<PendingCheckpoint, Error> {
         let Some(policy) = &self.checkpointing else {
-            return Ok(());
+            return Ok(PendingCheckpoint(None));
         };
         let slaves = self
             .slaves
@@ -204,15 +231,15 @@ impl<'a> Execution<'a> {
             .iter_mut()
             .map(|o| o.save_state())
             .collect::<Result<Vec<_>, Error>>()?;
-        Checkpoint {
+        let c = Checkpoint {
             tag: policy.tag.clone(),
             steps,
             time: t,
             wall_seconds,
             slaves,
             observers,
-        }
-        .write(&policy.path)
+        };
+        Ok(PendingCheckpoint(Some((c, policy.path.clone()))))
     }
 
     /// Restores the slaves, the exchanged values and the observers from `c`.
@@ -355,8 +382,9 @@ mod tests {
         assert_eq!(ends(&mut second), ends(&mut whole));
     }
 
-    /// A checkpoint that cannot be written (its folder is missing) does not end the run: it
-    /// runs to its stop time with the results of an uninterrupted run and says why.
+    /// A checkpoint file that cannot be written (its folder is missing) does not end the run:
+    /// it runs to its stop time with the results of an uninterrupted run and says why. (A
+    /// slave that cannot give its state does end it: see the next test.)
     #[test]
     fn a_run_whose_checkpoint_cannot_be_written_goes_on_and_says_why() {
         let dir = tempfile::tempdir().unwrap();
