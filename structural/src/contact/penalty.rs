@@ -248,7 +248,7 @@ pub struct PassStep {
     /// central-difference balance (minus its running sum is LS-DYNA's sliding interface
     /// energy).
     pub work: f64,
-    /// Number of slave nodes in contact.
+    /// Number of springs in force (a node squeezed between two surfaces has two).
     pub active: usize,
     /// Largest penetration −g of the step [m] (0 when none).
     pub max_penetration: f64,
@@ -286,7 +286,7 @@ pub struct PenaltyPass {
     pub segments: Vec<Segment>,
     /// Single-surface mode: a node never contacts a segment it is a corner of.
     pub exclude_own: bool,
-    /// Per slave: contact state.
+    /// Per slave: its two springs' states (the second for a node squeezed between two surfaces).
     pub state: Vec<[PairState; 2]>,
     /// Re-sort schedule of the search.
     pub resort: Resort,
@@ -298,7 +298,7 @@ pub struct PenaltyPass {
     reach: f64,
     /// Scratch: current tight boxes of the segments.
     boxes: Vec<Aabb>,
-    /// This step's contact of each slave (kept for the next step's work).
+    /// This step's springs of each slave (kept for the next step's work).
     contacts: Vec<[Option<Contact>; 2]>,
     /// Δt^{n+½} of the last step [s]: the step over which `contacts` do their work.
     last_dt: f64,
