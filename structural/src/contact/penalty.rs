@@ -296,10 +296,10 @@ pub struct PenaltyPass {
     nodes: Vec<usize>,
     /// Largest contact distance t_s/2 + t_m/2 of any pair [m].
     reach: f64,
-    /// Scratch: current tight boxes of the segments.
-    boxes: Vec<Aabb>,
-    /// This step's springs of each slave (kept for the next step's work).
-    contacts: Vec<[Option<Contact>; 2]>,
+    /// This step's springs, of the slave nodes that have any, in slave order (kept for the
+    /// next step's work). A list of the few nodes in contact, not a slot per slave: the step
+    /// then reads and writes nothing for the many slaves far from any segment.
+    contacts: Vec<SlaveSprings>,
     /// Δt^{n+½} of the last step [s]: the step over which `contacts` do their work.
     last_dt: f64,
 }
@@ -333,8 +333,7 @@ impl PenaltyPass {
             candidates: Candidates::default(),
             nodes,
             reach: max_s + max_m,
-            boxes: Vec::new(),
-            contacts: vec![[None; 2]; n],
+            contacts: Vec::new(),
             last_dt: 0.0,
         }
     }
@@ -344,8 +343,12 @@ impl PenaltyPass {
         let max_speed = self
             .nodes
             .par_iter()
-            .map(|&i| norm(v[i].xyz()))
-            .reduce(|| 0.0, f64::max);
+            .map(|&i| {
+                let u = v[i].xyz();
+                dot(u, u)
+            })
+            .reduce(|| 0.0, f64::max)
+            .sqrt();
         if !self.resort.due(max_speed, dt) {
             return;
         }
@@ -383,44 +386,50 @@ impl PenaltyPass {
     ) -> PassStep {
         self.search(x, v, dt);
         let segs = &self.segments;
-        self.boxes.clear();
-        self.boxes.par_extend(
-            segs.par_iter()
-                .map(|s| Aabb::around(s.nodes.map(|n| x[n]), s.half_t)),
-        );
-        let boxes = &self.boxes;
         let cands = &self.candidates;
         let last_dt = self.last_dt;
         self.last_dt = dt;
-        self.contacts
+        // work over the last step, x^{n−1} → xⁿ = x^{n−1} + v^{n−½} Δt^{n−½}, by the
+        // trapezoidal rule of the central-difference balance: ½ (f^{n−1} + fⁿ)·Δx
+        let mut step = PassStep::default();
+        for sl in &self.contacts {
+            let node = self.slaves[sl.slave as usize].node;
+            for c in sl.springs.iter().flatten() {
+                let seg = &segs[c.seg as usize];
+                let v_rel = sub(v[node].xyz(), point_velocity(v, seg, &c.weights));
+                step.work += 0.5 * dot(c.force, v_rel) * last_dt;
+            }
+        }
+        self.contacts = self
+            .state
             .par_iter_mut()
-            .zip(self.state.par_iter_mut())
-            .zip(self.slaves.par_iter().enumerate())
-            .for_each(|((out, st), (k, s))| {
-                // work over the last step, x^{n−1} → xⁿ = x^{n−1} + v^{n−½} Δt^{n−½}, by the
-                // trapezoidal rule of the central-difference balance: ½ (f^{n−1} + fⁿ)·Δx
-                let mut work = 0.0;
-                for c in out.iter_mut().filter_map(Option::take) {
-                    if c.seg != u32::MAX {
-                        let seg = &segs[c.seg as usize];
-                        let v_rel = sub(v[s.node].xyz(), point_velocity(v, seg, &c.weights));
-                        work += 0.5 * dot(c.force, v_rel) * last_dt;
-                    }
+            .zip(self.slaves.par_iter())
+            .enumerate()
+            .filter_map(|(k, (st, s))| {
+                let held = st[0].active || st[1].active;
+                let cand = cands.of(k);
+                if cand.is_empty() && !held {
+                    return None;
                 }
                 let alive = s.shells.is_empty() || s.shells.iter().any(|&e| shell_alive[e]);
                 let p = x[s.node];
                 let m_s = mass[s.node];
                 let mut hits = Hits::default();
                 if alive {
-                    for &j in cands.of(k) {
+                    for &j in cand {
                         let seg = &segs[j as usize];
                         if !shell_alive[seg.shell] {
                             continue;
                         }
-                        if box_distance_sq(&boxes[j as usize], p) > s.half_t * s.half_t {
+                        // the segment's current box, padded by its half thickness, against the
+                        // node's sphere: most candidates are within the search margin but
+                        // not in contact, and this spares them the projection (a box per
+                        // candidate, not per segment: most segments have no candidate)
+                        let corners = seg.nodes.map(|n| x[n]);
+                        let b = Aabb::around(corners, seg.half_t);
+                        if box_distance_sq(&b, p) > s.half_t * s.half_t {
                             continue;
                         }
-                        let corners = seg.nodes.map(|n| x[n]);
                         let pr = project(p, &corners, seg.is_triangle());
                         let gap = pr.dist - (s.half_t + seg.half_t);
                         if gap < 0.0 {
@@ -436,6 +445,9 @@ impl PenaltyPass {
                             });
                         }
                     }
+                }
+                if hits.n == 0 && !held {
+                    return None;
                 }
                 let [first, second] = hits.pair(segs);
                 // each spring keeps the friction state of its segment; a node sliding on to
@@ -460,45 +472,28 @@ impl PenaltyPass {
                     last_dt,
                     dt,
                 };
+                let mut springs = [None; 2];
                 for (slot, hit) in [first, second].into_iter().enumerate() {
                     st[slot] = PairState::default();
                     if let Some(h) = hit {
                         let (c, state) = ctx.respond(s, &h, from[slot]);
-                        out[slot] = Some(c);
+                        springs[slot] = Some(c);
                         st[slot] = state;
                     }
                 }
-                if released > 0.0 || work != 0.0 {
-                    match out.iter_mut().flatten().next() {
-                        Some(c) => {
-                            c.friction += released;
-                            c.work += work;
-                        }
-                        None => {
-                            out[0] = Some(Contact {
-                                force: [0.0; 3],
-                                seg: u32::MAX,
-                                weights: [0.0; 4],
-                                stored: 0.0,
-                                friction: released,
-                                damping: 0.0,
-                                work,
-                                penetration: 0.0,
-                            })
-                        }
-                    }
-                }
-            });
-        let mut step = PassStep::default();
-        for (k, slots) in self.contacts.iter().enumerate() {
-            for c in slots.iter().flatten() {
-                step.friction += c.friction;
-                step.work += c.work;
-                if c.seg == u32::MAX {
-                    continue;
-                }
+                Some(SlaveSprings {
+                    slave: k as u32,
+                    springs,
+                    released,
+                })
+            })
+            .collect();
+        for sl in &self.contacts {
+            step.friction += sl.released;
+            let node = self.slaves[sl.slave as usize].node;
+            for c in sl.springs.iter().flatten() {
                 let seg = &self.segments[c.seg as usize];
-                f[self.slaves[k].node].add_xyz(c.force);
+                f[node].add_xyz(c.force);
                 for corner in 0..4 {
                     if c.weights[corner] != 0.0 {
                         f[seg.nodes[corner]].add_xyz(scale(c.force, -c.weights[corner]));
@@ -506,13 +501,26 @@ impl PenaltyPass {
                 }
                 step.force = add(step.force, c.force);
                 step.stored += c.stored;
+                step.friction += c.friction;
                 step.damping += c.damping;
+                step.work += c.work;
                 step.active += 1;
                 step.max_penetration = step.max_penetration.max(c.penetration);
             }
         }
         step
     }
+}
+
+/// The springs of one slave node in one step, and the energy its dropped springs released.
+#[derive(Debug, Clone, Copy)]
+struct SlaveSprings {
+    /// Index of the slave in the pass.
+    slave: u32,
+    springs: [Option<Contact>; 2],
+    /// Energy of the friction springs that no new contact took over, released as friction
+    /// dissipation in this step [J].
+    released: f64,
 }
 
 /// A segment a slave node penetrates.
@@ -536,6 +544,8 @@ struct Hit {
 #[derive(Debug, Default)]
 struct Hits {
     list: [Option<Hit>; HITS],
+    /// Filled entries of `list` (the first `n`).
+    n: usize,
 }
 
 /// How many penetrated segments a slave node keeps while it looks for its pair of springs:
@@ -547,6 +557,11 @@ impl Hits {
     /// Adds `h`; when full, it replaces the least energetic hit if it holds more.
     #[inline(always)]
     fn push(&mut self, h: Hit) {
+        if self.n < HITS {
+            self.list[self.n] = Some(h);
+            self.n += 1;
+            return;
+        }
         let energy = |slot: &Option<Hit>| slot.map_or(f64::NEG_INFINITY, |o| o.energy);
         let weakest = self
             .list
@@ -564,13 +579,14 @@ impl Hits {
     #[inline(always)]
     fn pair(&self, segs: &[Segment]) -> [Option<Hit>; 2] {
         let best = |skip: &dyn Fn(&Hit) -> bool| {
-            self.list.iter().flatten().filter(|h| !skip(h)).fold(
-                None,
-                |b: Option<Hit>, h| match b {
+            self.list[..self.n]
+                .iter()
+                .flatten()
+                .filter(|h| !skip(h))
+                .fold(None, |b: Option<Hit>, h| match b {
                     Some(b) if b.energy >= h.energy => Some(b),
                     _ => Some(*h),
-                },
-            )
+                })
         };
         let Some(first) = best(&|_| false) else {
             return [None, None];
@@ -729,12 +745,20 @@ impl Restart for PenaltyPass {
             w.f64(st.k);
             w.u32(st.seg);
         }
-        for c in self.contacts.iter().flatten() {
-            match c {
-                None => w.bool(false),
-                Some(c) => {
-                    w.bool(true);
-                    c.save(w);
+        // one pair of slots per slave, as the state above
+        let mut held = self.contacts.iter().peekable();
+        for k in 0..self.slaves.len() {
+            let springs = match held.next_if(|sl| sl.slave as usize == k) {
+                Some(sl) => sl.springs,
+                None => [None; 2],
+            };
+            for c in springs {
+                match c {
+                    None => w.bool(false),
+                    Some(c) => {
+                        w.bool(true);
+                        c.save(w);
+                    }
                 }
             }
         }
@@ -761,12 +785,23 @@ impl Restart for PenaltyPass {
                 });
             }
         }
-        for c in self.contacts.iter_mut().flatten() {
-            *c = if r.bool()? {
-                Some(Contact::restore(r, m)?)
-            } else {
-                None
-            };
+        self.contacts.clear();
+        for k in 0..n {
+            let mut springs = [None; 2];
+            for c in &mut springs {
+                if r.bool()? {
+                    // a record without a segment (energy booking only, from an earlier build)
+                    // carries nothing into the next step
+                    *c = Some(Contact::restore(r, m)?).filter(|c| c.seg != u32::MAX);
+                }
+            }
+            if springs.iter().any(Option::is_some) {
+                self.contacts.push(SlaveSprings {
+                    slave: k as u32,
+                    springs,
+                    released: 0.0,
+                });
+            }
         }
         self.last_dt = r.f64()?;
         self.resort.restore_state(r)?;
