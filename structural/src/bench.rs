@@ -251,14 +251,16 @@ pub struct ContactFigures {
 }
 
 /// The tube-crushing case of issue 5 ([`crate::generate::tube`], `per_side` elements per
-/// side): crushed by 10 mm (2 ms at 5 m/s) untimed, so that folds and contact pairs exist,
-/// then `steps` steps timed on `threads` threads; with `self_contact` false only the rigid wall
-/// acts (it loads the tube).
+/// side): crushed by `precrush` [m] untimed (at 5 m/s), then `steps` steps timed on `threads`
+/// threads; with `self_contact` false only the rigid wall acts (it loads the tube). A
+/// pre-crush of 10 mm gives candidate pairs but no fold in contact yet, so it times the
+/// search; 35 mm or more has folds pressed together, so it times the springs and friction too.
 pub fn contact_tube(
     per_side: usize,
     steps: usize,
     threads: usize,
     self_contact: bool,
+    precrush: f64,
 ) -> Result<ContactFigures, StructuralError> {
     use crate::generate::tube::{TubeCase, tube};
     let case = TubeCase {
@@ -275,7 +277,7 @@ pub fn contact_tube(
             simd: true,
         },
     )?;
-    s.advance_to(2e-3)?;
+    s.advance_to(precrush / case.speed)?;
     let (e0, c0) = (s.element_seconds(), s.contact_seconds());
     let start = std::time::Instant::now();
     for _ in 0..steps {
@@ -318,13 +320,21 @@ fn process_cpu_seconds() -> Option<Vec<(u64, f64)>> {
 }
 
 /// The lines `shipcosim bench contact` and `cargo bench --bench contact_tube` print: the tube
-/// of [`contact_tube`] with `per_side` elements per side, `steps` timed steps, on 1 and 2
-/// threads, with the rigid wall alone and with self-contact, and the issue-5 target.
-pub fn contact_tube_report(per_side: usize, steps: usize) -> Result<Vec<String>, StructuralError> {
-    let mut lines = Vec::new();
+/// of [`contact_tube`] with `per_side` elements per side, crushed by `precrush` [m], `steps`
+/// timed steps, on 1 and 2 threads, with the rigid wall alone and with self-contact, and the
+/// issue-5 target.
+pub fn contact_tube_report(
+    per_side: usize,
+    steps: usize,
+    precrush: f64,
+) -> Result<Vec<String>, StructuralError> {
+    let mut lines = vec![format!(
+        "tube crushed by {:.0} mm before the timed steps",
+        precrush * 1e3
+    )];
     for threads in [1, 2] {
         for self_contact in [false, true] {
-            let f = contact_tube(per_side, steps, threads, self_contact)?;
+            let f = contact_tube(per_side, steps, threads, self_contact, precrush)?;
             lines.push(format!(
                 "{} shells, {} steps, {} thread(s), {}: element {:.3} µs/element-cycle, contact \
                  {:.3} ({:+.1} % of the element cost), whole step {:.3}; {} candidate pairs, {} \

@@ -50,11 +50,15 @@ pub struct BenchContactArgs {
     /// Timed steps.
     #[arg(long, default_value_t = 500)]
     pub steps: usize,
+    /// Crush of the tube before the timed steps [mm]: 40 has folds pressed together (springs
+    /// and friction in force); 10 has candidate pairs only (the search alone).
+    #[arg(long, default_value_t = 40.0)]
+    pub precrush_mm: f64,
 }
 
 /// `shipcosim bench contact`: the element and contact passes' cost and the contact share.
 fn bench_contact(a: BenchContactArgs) -> Result<(), CliError> {
-    let lines = structural::bench::contact_tube_report(a.per_side, a.steps)
+    let lines = structural::bench::contact_tube_report(a.per_side, a.steps, a.precrush_mm * 1e-3)
         .map_err(CliError::simulation)?;
     for line in lines {
         println!("{line}");
