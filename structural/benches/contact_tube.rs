@@ -2,7 +2,7 @@
 //! µs per element-cycle of the element pass and of the contact pass (rigid wall alone, and
 //! rigid wall + single-surface self-contact with friction), on 1 and 2 threads. Arguments:
 //! elements per side (default 20: 2.5 mm shells, 3840 in all), timed steps (default 500) and
-//! the crush before them in mm (default 40: folds in contact).
+//! the crush before them in mm (default 40: a closing fold, a dozen springs in force).
 //! Wall-clock figures are noisy on a shared machine; the contact share compares two passes
 //! timed in the same steps, and `valgrind --tool=callgrind` instruction counts compare
 //! variants.

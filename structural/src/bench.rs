@@ -252,9 +252,10 @@ pub struct ContactFigures {
 
 /// The tube-crushing case of issue 5 ([`crate::generate::tube`], `per_side` elements per
 /// side): crushed by `precrush` [m] untimed (at 5 m/s), then `steps` steps timed on `threads`
-/// threads; with `self_contact` false only the rigid wall acts (it loads the tube). A
-/// pre-crush of 10 mm gives candidate pairs but no fold in contact yet, so it times the
-/// search; 35 mm or more has folds pressed together, so it times the springs and friction too.
+/// threads; with `self_contact` false only the rigid wall acts (it loads the tube). With 20
+/// elements per side, a pre-crush of 10 mm gives candidate pairs but no spring in force, so it
+/// times the search alone; 40 mm gives about 1 800 candidate pairs and a dozen springs in a
+/// closing fold. A crushed ship model has far more springs: time its checkpoint for that.
 pub fn contact_tube(
     per_side: usize,
     steps: usize,

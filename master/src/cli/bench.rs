@@ -50,8 +50,8 @@ pub struct BenchContactArgs {
     /// Timed steps.
     #[arg(long, default_value_t = 500)]
     pub steps: usize,
-    /// Crush of the tube before the timed steps [mm]: 40 has folds pressed together (springs
-    /// and friction in force); 10 has candidate pairs only (the search alone).
+    /// Crush of the tube before the timed steps [mm]: 40 has a closing fold with a dozen
+    /// springs in force; 10 has candidate pairs only (the search alone).
     #[arg(long, default_value_t = 40.0)]
     pub precrush_mm: f64,
 }
